@@ -1,0 +1,13 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The avm-slam Authors
+# The avm-slam command.
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(spdlog REQUIRED)
+add_executable(avm-slam main.cpp plugins_command.cpp run_command.cpp)
+avm_set_warnings(avm-slam)
+target_link_libraries(avm-slam PRIVATE avm_plugin CLI11::CLI11 nlohmann_json::nlohmann_json
+                      spdlog::spdlog)
+target_compile_definitions(avm-slam PRIVATE AVM_VERSION="${PROJECT_VERSION}"
+                           AVM_GIT_SHA="${AVM_GIT_SHA}")
+install(TARGETS avm-slam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,17 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The avm-slam Authors
+//
+// `avm-slam run`: the main job. It runs the furthest pipeline stage that exists and says in
+// one line which stages are not built yet.
+#ifndef AVM_FRAMEWORK_APP_RUN_COMMAND_H_
+#define AVM_FRAMEWORK_APP_RUN_COMMAND_H_
+
+#include <CLI/CLI.hpp>
+
+namespace avm::app {
+
+void add_run_command(CLI::App& app, int* exit_code);
+
+}  // namespace avm::app
+
+#endif  // AVM_FRAMEWORK_APP_RUN_COMMAND_H_

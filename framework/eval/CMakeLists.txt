@@ -1,0 +1,19 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The avm-slam Authors
+# avm_eval: the metrics (docs/evaluation.md). The only library that reads ground truth.
+# Headers are included as "framework/eval/<name>.h".
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_library(avm_eval STATIC
+  alignment.cpp
+  association.cpp
+  ate.cpp
+  drift.cpp
+  error_statistics.cpp
+  loop_truth.cpp
+  relative_pose_error.cpp
+  segmentation.cpp)
+target_include_directories(avm_eval PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(avm_eval PUBLIC avm_io Eigen3::Eigen)
+target_compile_features(avm_eval PUBLIC cxx_std_17)
+avm_set_warnings(avm_eval)

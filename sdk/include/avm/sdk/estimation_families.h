@@ -1,0 +1,205 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The avm-slam Authors
+//
+// The estimation families [provisional, ABI 0.x]:
+//   FusionModePlugin    IMU and/or wheel odometry → predicted T_odom_base; declares the
+//                       sensors it needs, and the kernel initializes only once each has data;
+//   MatcherPlugin       registers a source point cloud to a target (semantic ICP);
+//   LoopDetectorPlugin  finished submaps in, keyframes queried → loop candidates.
+// Poses are T_a_b (abi.h avm_pose); covariances 6×6 row-major, right perturbation.
+#ifndef AVM_SDK_ESTIMATION_FAMILIES_H_
+#define AVM_SDK_ESTIMATION_FAMILIES_H_
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "avm/sdk/abi.h"
+#include "avm/sdk/plugin.h"
+#include "avm/sdk/status.h"
+
+namespace avm::sdk {
+
+class FusionModePlugin : public Plugin {
+ public:
+  static constexpr avm_family kFamily = AVM_FAMILY_FUSION_MODE;
+  using Table = avm_fusion_mode_table;
+  using Plugin::Plugin;
+
+  // Bit mask of avm_sensor_kind; constant for the instance's life.
+  virtual uint32_t required_sensors() const = 0;
+  virtual void add_imu(const avm_imu_sample& sample) = 0;
+  virtual void add_wheels(const avm_wheel_sample& sample) = 0;
+  virtual avm_stamped_pose predict(int64_t stamp_ns) = 0;
+  virtual void correct(const avm_stamped_pose& measured) = 0;
+
+  static void fill_table(Table* table) {
+    table->required_sensors = [](avm_instance* instance) -> uint32_t {
+      uint32_t mask = 0;
+      if (guard(nullptr, [&] {
+            mask = family_of<FusionModePlugin>(instance).required_sensors();
+          }) != AVM_OK) {
+        return 0;
+      }
+      return mask;
+    };
+    table->add_imu = [](avm_instance* instance, const avm_imu_sample* sample, avm_error* error) {
+      return guard(error, [&] { family_of<FusionModePlugin>(instance).add_imu(*sample); });
+    };
+    table->add_wheels = [](avm_instance* instance, const avm_wheel_sample* sample,
+                           avm_error* error) {
+      return guard(error, [&] { family_of<FusionModePlugin>(instance).add_wheels(*sample); });
+    };
+    table->predict = [](avm_instance* instance, int64_t stamp_ns, avm_stamped_pose* out,
+                        avm_error* error) {
+      return guard(error, [&] { *out = family_of<FusionModePlugin>(instance).predict(stamp_ns); });
+    };
+    table->correct = [](avm_instance* instance, const avm_stamped_pose* measured,
+                        avm_error* error) {
+      return guard(error, [&] { family_of<FusionModePlugin>(instance).correct(*measured); });
+    };
+  }
+};
+
+class MatcherPlugin : public Plugin {
+ public:
+  static constexpr avm_family kFamily = AVM_FAMILY_MATCHER;
+  using Table = avm_matcher_table;
+  using Plugin::Plugin;
+
+  virtual avm_match_result match(const avm_point_cloud_view& source,
+                                 const avm_point_cloud_view& target,
+                                 const avm_pose& T_target_source_guess) = 0;
+
+  static void fill_table(Table* table) {
+    table->match = [](avm_instance* instance, const avm_point_cloud_view* source,
+                      const avm_point_cloud_view* target, const avm_pose* guess,
+                      avm_match_result* out, avm_error* error) {
+      return guard(error, [&] {
+        *out = family_of<MatcherPlugin>(instance).match(*source, *target, *guess);
+      });
+    };
+  }
+};
+
+class LoopDetectorPlugin : public Plugin {
+ public:
+  static constexpr avm_family kFamily = AVM_FAMILY_LOOP_DETECTOR;
+  using Table = avm_loop_detector_table;
+  using Plugin::Plugin;
+
+  virtual void add_submap(int64_t submap_id, const avm_point_cloud_view& points,
+                          const avm_pose& T_map_submap) = 0;
+  virtual std::vector<avm_loop_candidate> detect(int64_t keyframe_id,
+                                                 const avm_point_cloud_view& points,
+                                                 const avm_pose& T_map_keyframe) = 0;
+
+  static void fill_table(Table* table) {
+    table->add_submap = [](avm_instance* instance, int64_t submap_id,
+                           const avm_point_cloud_view* points, const avm_pose* T_map_submap,
+                           avm_error* error) {
+      return guard(error, [&] {
+        family_of<LoopDetectorPlugin>(instance).add_submap(submap_id, *points, *T_map_submap);
+      });
+    };
+    table->detect = [](avm_instance* instance, int64_t keyframe_id,
+                       const avm_point_cloud_view* points, const avm_pose* T_map_keyframe,
+                       avm_loop_candidate* out, size_t capacity, size_t* count, avm_error* error) {
+      return guard(error, [&] {
+        const auto candidates =
+            family_of<LoopDetectorPlugin>(instance).detect(keyframe_id, *points, *T_map_keyframe);
+        *count = candidates.size();
+        if (candidates.size() > capacity) {
+          throw Error(AVM_ERROR_CAPACITY, std::to_string(candidates.size()) +
+                                              " loop candidates, capacity " +
+                                              std::to_string(capacity));
+        }
+        std::copy(candidates.begin(), candidates.end(), out);
+      });
+    };
+  }
+};
+
+class FusionMode {
+ public:
+  FusionMode(avm_instance* instance, const avm_fusion_mode_table* table)
+      : instance_(instance), table_(table) {}
+  uint32_t required_sensors() const { return table_->required_sensors(instance_); }
+  void add_imu(const avm_imu_sample& sample) const {
+    avm_error error{};
+    throw_on_error(table_->add_imu(instance_, &sample, &error), error, "add_imu");
+  }
+  void add_wheels(const avm_wheel_sample& sample) const {
+    avm_error error{};
+    throw_on_error(table_->add_wheels(instance_, &sample, &error), error, "add_wheels");
+  }
+  avm_stamped_pose predict(int64_t stamp_ns) const {
+    avm_stamped_pose out{};
+    avm_error error{};
+    throw_on_error(table_->predict(instance_, stamp_ns, &out, &error), error, "predict");
+    return out;
+  }
+  void correct(const avm_stamped_pose& measured) const {
+    avm_error error{};
+    throw_on_error(table_->correct(instance_, &measured, &error), error, "correct");
+  }
+
+ private:
+  avm_instance* instance_;
+  const avm_fusion_mode_table* table_;
+};
+
+class Matcher {
+ public:
+  Matcher(avm_instance* instance, const avm_matcher_table* table)
+      : instance_(instance), table_(table) {}
+  avm_match_result match(const avm_point_cloud_view& source, const avm_point_cloud_view& target,
+                         const avm_pose& T_target_source_guess) const {
+    avm_match_result out{};
+    avm_error error{};
+    throw_on_error(table_->match(instance_, &source, &target, &T_target_source_guess, &out, &error),
+                   error, "match");
+    return out;
+  }
+
+ private:
+  avm_instance* instance_;
+  const avm_matcher_table* table_;
+};
+
+class LoopDetector {
+ public:
+  LoopDetector(avm_instance* instance, const avm_loop_detector_table* table)
+      : instance_(instance), table_(table) {}
+  void add_submap(int64_t submap_id, const avm_point_cloud_view& points,
+                  const avm_pose& T_map_submap) const {
+    avm_error error{};
+    throw_on_error(table_->add_submap(instance_, submap_id, &points, &T_map_submap, &error), error,
+                   "add_submap");
+  }
+  // Grows the buffer once when the detector reports more candidates than it holds.
+  std::vector<avm_loop_candidate> detect(int64_t keyframe_id, const avm_point_cloud_view& points,
+                                         const avm_pose& T_map_keyframe) {
+    size_t count = 0;
+    avm_error error{};
+    avm_status status = table_->detect(instance_, keyframe_id, &points, &T_map_keyframe,
+                                       buffer_.data(), buffer_.size(), &count, &error);
+    if (status == AVM_ERROR_CAPACITY) {
+      buffer_.resize(count);
+      status = table_->detect(instance_, keyframe_id, &points, &T_map_keyframe, buffer_.data(),
+                              buffer_.size(), &count, &error);
+    }
+    throw_on_error(status, error, "detect loops");
+    return std::vector<avm_loop_candidate>(buffer_.begin(), buffer_.begin() + count);
+  }
+
+ private:
+  avm_instance* instance_;
+  const avm_loop_detector_table* table_;
+  std::vector<avm_loop_candidate> buffer_ = std::vector<avm_loop_candidate>(16);
+};
+
+}  // namespace avm::sdk
+
+#endif  // AVM_SDK_ESTIMATION_FAMILIES_H_
