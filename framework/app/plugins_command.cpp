@@ -25,8 +25,12 @@ json params_json(const plugin::PluginInfo& info) {
            {"default", p.default_value.to_string()},
            {"unit", p.unit},
            {"doc", p.doc}};
-    if (p.has_range) j["range"] = {p.min_value, p.max_value};
-    if (!p.enum_values.empty()) j["values"] = p.enum_values;
+    if (p.has_range) {
+      j["range"] = {p.min_value, p.max_value};
+    }
+    if (!p.enum_values.empty()) {
+      j["values"] = p.enum_values;
+    }
     params.push_back(j);
   }
   return params;
@@ -51,7 +55,9 @@ json registry_json(const plugin::PluginRegistry& registry) {
     out["search_path"].push_back({{"path", d.path}, {"origin", d.origin}, {"exists", d.exists}});
   }
   out["plugins"] = json::array();
-  for (const auto& p : registry.plugins()) out["plugins"].push_back(plugin_json(p));
+  for (const auto& p : registry.plugins()) {
+    out["plugins"].push_back(plugin_json(p));
+  }
   out["refused"] = json::array();
   for (const auto& r : registry.refused()) {
     out["refused"].push_back({{"library", r.path}, {"reason", r.reason}});
@@ -96,11 +102,15 @@ void print_listing(const plugin::PluginRegistry& registry) {
   }
   if (!registry.refused().empty()) {
     std::cout << "\nRefused (" << registry.refused().size() << "):\n";
-    for (const auto& r : registry.refused()) std::cout << "  " << r.message() << "\n";
+    for (const auto& r : registry.refused()) {
+      std::cout << "  " << r.message() << "\n";
+    }
   }
   if (!registry.shadowed().empty()) {
     std::cout << "\nShadowed (" << registry.shadowed().size() << "):\n";
-    for (const auto& s : registry.shadowed()) std::cout << "  " << s.message() << "\n";
+    for (const auto& s : registry.shadowed()) {
+      std::cout << "  " << s.message() << "\n";
+    }
   }
 }
 
@@ -161,7 +171,9 @@ int run_plugins_command(const PluginsOptions& options) {
     const auto found = registry.find_by_name(options.describe);
     if (found.empty()) {
       std::string known;
-      for (const auto& p : registry.plugins()) known += (known.empty() ? "" : ", ") + p.info().name;
+      for (const auto& p : registry.plugins()) {
+        known += (known.empty() ? "" : ", ") + p.info().name;
+      }
       std::cerr << "avm-slam plugins: no plugin named '" << options.describe
                 << "' (discovered: " << (known.empty() ? "none" : known) << ")\n";
       return kUsage;
@@ -176,7 +188,9 @@ int run_plugins_command(const PluginsOptions& options) {
       std::cout << out.dump(2) << "\n";
     } else {
       for (size_t i = 0; i < found.size(); ++i) {
-        if (i > 0) std::cout << "\n";
+        if (i > 0) {
+          std::cout << "\n";
+        }
         print_description(*found[i]);
       }
     }

@@ -31,12 +31,18 @@ int run(const RunOptions& options) {
   std::cout << "plugin kernel: " << registry.plugins().size() << " plugin(s) discovered";
   for (const auto& family : sdk::kFamilies) {
     size_t count = 0;
-    for (const auto& p : registry.plugins()) count += p.info().family == family.family ? 1 : 0;
-    if (count > 0) std::cout << ", " << count << " " << family.name;
+    for (const auto& p : registry.plugins()) {
+      count += p.info().family == family.family ? 1 : 0;
+    }
+    if (count > 0) {
+      std::cout << ", " << count << " " << family.name;
+    }
   }
   std::cout << "; " << registry.refused().size() << " refused";
   std::cout << "\n";
-  for (const auto& r : registry.refused()) std::cout << "  refused: " << r.message() << "\n";
+  for (const auto& r : registry.refused()) {
+    std::cout << "  refused: " << r.message() << "\n";
+  }
   std::cout << "avm-slam run: stages not built yet: " << kStagesNotBuilt << "\n";
   return kSuccess;
 }

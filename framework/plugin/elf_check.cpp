@@ -43,7 +43,9 @@ std::string machine_name(uint16_t machine) {
 
 std::string elf_shared_object_problem(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return "cannot be opened for reading";
+  if (!in) {
+    return "cannot be opened for reading";
+  }
   Elf64_Ehdr header{};
   in.read(reinterpret_cast<char*>(&header), sizeof header);
   const std::streamsize got = in.gcount();
@@ -55,8 +57,12 @@ std::string elf_shared_object_problem(const std::string& path) {
     return std::string(header.e_ident[EI_CLASS] == ELFCLASS64 ? "64" : "32") +
            "-bit ELF, this host is " + (host64 ? "64" : "32") + "-bit";
   }
-  if (got < static_cast<std::streamsize>(sizeof header)) return "truncated ELF header";
-  if (header.e_ident[EI_DATA] != ELFDATA2LSB) return "big-endian ELF, this host is little-endian";
+  if (got < static_cast<std::streamsize>(sizeof header)) {
+    return "truncated ELF header";
+  }
+  if (header.e_ident[EI_DATA] != ELFDATA2LSB) {
+    return "big-endian ELF, this host is little-endian";
+  }
   if (header.e_machine != kHostMachine) {
     return "ELF for " + machine_name(header.e_machine) + ", this host is " +
            machine_name(kHostMachine);

@@ -54,12 +54,17 @@ avm_status InstanceHost::create_instance(void* context, avm_family family, const
                                          avm_error* error) {
   const auto* self = static_cast<const InstanceHost*>(context);
   return sdk::guard(error, [&] {
-    if (name == nullptr || out == nullptr)
+    if (name == nullptr || out == nullptr) {
       throw sdk::invalid_argument("create_instance: null argument");
+    }
     for (const auto& above : self->chain_) {
-      if (above != name) continue;
+      if (above != name) {
+        continue;
+      }
       std::string cycle;
-      for (const auto& n : self->chain_) cycle += n + " -> ";
+      for (const auto& n : self->chain_) {
+        cycle += n + " -> ";
+      }
       throw sdk::Error(AVM_ERROR_RUNTIME, "composition cycle: " + cycle + name);
     }
     sdk::ParamSet copy;
@@ -82,7 +87,9 @@ avm_status InstanceHost::create_instance(void* context, avm_family family, const
 }
 
 void InstanceHost::destroy_instance(void* /*context*/, avm_instance_ref* ref) {
-  if (ref == nullptr) return;
+  if (ref == nullptr) {
+    return;
+  }
   delete static_cast<PluginInstance*>(ref->host_handle);
   *ref = avm_instance_ref{};
 }

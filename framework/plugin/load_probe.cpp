@@ -28,7 +28,9 @@ void write_all(int fd, const std::string& text) {
   size_t left = text.size();
   while (left > 0) {
     const ssize_t n = ::write(fd, p, left);
-    if (n <= 0) return;
+    if (n <= 0) {
+      return;
+    }
     p += n;
     left -= static_cast<size_t>(n);
   }
@@ -121,19 +123,27 @@ ProbeResult probe_library_in_child(const std::string& path, const ProbeOptions& 
     }
     pollfd pfd{fds[0], POLLIN, 0};
     const int ready = ::poll(&pfd, 1, static_cast<int>(left.count()));
-    if (ready < 0 && errno == EINTR) continue;
+    if (ready < 0 && errno == EINTR) {
+      continue;
+    }
     if (ready <= 0) {
       hung = ready == 0;
       break;
     }
     char buffer[4096];
     const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
+    if (n < 0 && errno == EINTR) {
+      continue;
+    }
+    if (n <= 0) {
+      break;
+    }
     answer.append(buffer, static_cast<size_t>(n));
   }
   ::close(fds[0]);
-  if (hung) ::kill(pid, SIGKILL);
+  if (hung) {
+    ::kill(pid, SIGKILL);
+  }
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
@@ -143,7 +153,9 @@ ProbeResult probe_library_in_child(const std::string& path, const ProbeOptions& 
                        " ms; killed)"};
   }
   const bool loaded = !answer.empty() && answer[0] == 'L';
-  if (loaded) answer.erase(0, 1);
+  if (loaded) {
+    answer.erase(0, 1);
+  }
   const char* stage = loaded ? "during create with default parameters" : "during load";
   if (WIFSIGNALED(status)) {
     return {false, std::string("crashed ") + stage + " (" + signal_name(WTERMSIG(status)) + ")"};
@@ -152,7 +164,9 @@ ProbeResult probe_library_in_child(const std::string& path, const ProbeOptions& 
     return {false,
             std::string("exited ") + stage + " with status " + std::to_string(WEXITSTATUS(status))};
   }
-  if (answer[0] == 'O') return {true, ""};
+  if (answer[0] == 'O') {
+    return {true, ""};
+  }
   return {false, answer.substr(1)};
 }
 

@@ -23,7 +23,9 @@ PluginInstance::PluginInstance(PluginInstance&& other) noexcept
 
 PluginInstance& PluginInstance::operator=(PluginInstance&& other) noexcept {
   if (this != &other) {
-    if (instance_ != nullptr) library_.table().destroy(instance_);
+    if (instance_ != nullptr) {
+      library_.table().destroy(instance_);
+    }
     library_ = other.library_;
     params_ = std::move(other.params_);
     host_ = std::move(other.host_);
@@ -33,7 +35,9 @@ PluginInstance& PluginInstance::operator=(PluginInstance&& other) noexcept {
 }
 
 PluginInstance::~PluginInstance() {
-  if (instance_ != nullptr) library_.table().destroy(instance_);
+  if (instance_ != nullptr) {
+    library_.table().destroy(instance_);
+  }
 }
 
 }  // namespace avm::plugin

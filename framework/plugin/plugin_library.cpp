@@ -37,7 +37,9 @@ std::string describe_dlopen_failure(const std::string& dl_message) {
 }
 
 std::string check_descriptor(const avm_plugin_descriptor* d) {
-  if (d == nullptr) return "query function returned no descriptor";
+  if (d == nullptr) {
+    return "query function returned no descriptor";
+  }
   const size_t required = offsetof(avm_plugin_descriptor, family_table) + sizeof(void*);
   if (d->struct_size < required) {
     return "descriptor: struct size " + std::to_string(d->struct_size) + " < " +
@@ -47,20 +49,28 @@ std::string check_descriptor(const avm_plugin_descriptor* d) {
     return "descriptor says plugin ABI " + std::to_string(d->abi_major) + "; this host speaks " +
            std::to_string(AVM_ABI_MAJOR);
   }
-  if (d->api_minor < 1) return "descriptor: API minor 0 is older than any this host reads";
+  if (d->api_minor < 1) {
+    return "descriptor: API minor 0 is older than any this host reads";
+  }
   const char* family = sdk::family_name(d->family);
   if (family == nullptr) {
     std::string known;
-    for (const auto& f : sdk::kFamilies) known += (known.empty() ? "" : ", ") + std::string(f.name);
+    for (const auto& f : sdk::kFamilies) {
+      known += (known.empty() ? "" : ", ") + std::string(f.name);
+    }
     return "unknown plugin family " + std::to_string(static_cast<int>(d->family)) +
            " (this host knows " + known + ")";
   }
-  if (d->name == nullptr || d->name[0] == '\0') return "descriptor has an empty plugin name";
+  if (d->name == nullptr || d->name[0] == '\0') {
+    return "descriptor has an empty plugin name";
+  }
   static const std::regex valid_name("[a-z][a-z0-9_]*");
   if (!std::regex_match(d->name, valid_name)) {
     return "plugin name '" + std::string(d->name) + "' is not lower_snake_case";
   }
-  if (d->param_count > 0 && d->params == nullptr) return "descriptor lists parameters but none";
+  if (d->param_count > 0 && d->params == nullptr) {
+    return "descriptor lists parameters but none";
+  }
   for (size_t i = 0; i < d->param_count; ++i) {
     if (d->params[i].name == nullptr || d->params[i].name[0] == '\0') {
       return "parameter " + std::to_string(i) + " has no name";
@@ -70,7 +80,9 @@ std::string check_descriptor(const avm_plugin_descriptor* d) {
     }
   }
   const auto* table = static_cast<const avm_table_common*>(d->family_table);
-  if (table == nullptr) return std::string(family) + " table missing";
+  if (table == nullptr) {
+    return std::string(family) + " table missing";
+  }
   if (table->api_minor < 1) {
     return std::string(family) + " table: API minor 0 is older than any this host reads";
   }
@@ -132,7 +144,9 @@ std::variant<PluginLibrary, std::string> load_plugin_library(const std::string& 
   boost::dll::fs::error_code ec;
   library->load(path, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local, ec);
   ::dlclose(probe);
-  if (ec) return "Boost.DLL could not load it: " + ec.message();
+  if (ec) {
+    return "Boost.DLL could not load it: " + ec.message();
+  }
 
   if (!library->has(AVM_PLUGIN_QUERY_SYMBOL)) {
     for (int major = AVM_ABI_MAJOR + 1; major <= AVM_ABI_MAJOR + kAbiMajorsProbedAbove; ++major) {
@@ -153,7 +167,9 @@ std::variant<PluginLibrary, std::string> load_plugin_library(const std::string& 
   } catch (...) {
     return "exception inside the plugin during query";
   }
-  if (const std::string problem = check_descriptor(descriptor); !problem.empty()) return problem;
+  if (const std::string problem = check_descriptor(descriptor); !problem.empty()) {
+    return problem;
+  }
 
   PluginLibrary result;
   result.path_ = path;

@@ -26,7 +26,9 @@ std::string Shadowing::message() const {
 std::string executable_plugin_dir() {
   boost::dll::fs::error_code ec;
   const auto exe = boost::dll::program_location(ec);
-  if (ec) return "";
+  if (ec) {
+    return "";
+  }
   return (fs::path(exe.string()).parent_path() / ".." / AVM_PLUGIN_RELDIR).lexically_normal();
 }
 
@@ -37,30 +39,42 @@ std::string install_prefix_plugin_dir() {
 PluginRegistry PluginRegistry::discover(const DiscoveryOptions& options) {
   PluginRegistry registry;
   std::vector<SearchDir> dirs;
-  for (const auto& d : options.plugin_dirs) dirs.push_back({d, "--plugin-dir", false});
+  for (const auto& d : options.plugin_dirs) {
+    dirs.push_back({d, "--plugin-dir", false});
+  }
   if (options.use_environment) {
     if (const char* env = std::getenv("AVM_PLUGIN_PATH"); env != nullptr) {
       std::stringstream list(env);
       std::string item;
       while (std::getline(list, item, ':')) {
-        if (!item.empty()) dirs.push_back({item, "AVM_PLUGIN_PATH", false});
+        if (!item.empty()) {
+          dirs.push_back({item, "AVM_PLUGIN_PATH", false});
+        }
       }
     }
   }
-  if (options.use_executable_dir) dirs.push_back({executable_plugin_dir(), "executable", false});
+  if (options.use_executable_dir) {
+    dirs.push_back({executable_plugin_dir(), "executable", false});
+  }
   if (options.use_install_prefix) {
     dirs.push_back({install_prefix_plugin_dir(), "install prefix", false});
   }
 
   std::set<std::string> seen;  // the same directory reached twice is scanned once
   for (auto& dir : dirs) {
-    if (dir.path.empty()) continue;
+    if (dir.path.empty()) {
+      continue;
+    }
     std::error_code ec;
     const fs::path canonical = fs::weakly_canonical(dir.path, ec);
     dir.exists = fs::is_directory(dir.path, ec);
-    if (!seen.insert(ec ? dir.path : canonical.string()).second) continue;
+    if (!seen.insert(ec ? dir.path : canonical.string()).second) {
+      continue;
+    }
     registry.search_dirs_.push_back(dir);
-    if (dir.exists) registry.scan_directory(dir, options);
+    if (dir.exists) {
+      registry.scan_directory(dir, options);
+    }
   }
   return registry;
 }
@@ -69,7 +83,9 @@ void PluginRegistry::scan_directory(const SearchDir& dir, const DiscoveryOptions
   std::vector<fs::path> files;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir.path, ec)) {
-    if (entry.path().extension() == ".so" && !entry.is_directory()) files.push_back(entry.path());
+    if (entry.path().extension() == ".so" && !entry.is_directory()) {
+      files.push_back(entry.path());
+    }
   }
   if (ec) {
     refused_.push_back({dir.path, "cannot list directory: " + ec.message()});
@@ -115,7 +131,9 @@ void PluginRegistry::scan_directory(const SearchDir& dir, const DiscoveryOptions
 
 const PluginLibrary* PluginRegistry::find(avm_family family, const std::string& name) const {
   for (const auto& p : plugins_) {
-    if (p.info().family == family && p.info().name == name) return &p;
+    if (p.info().family == family && p.info().name == name) {
+      return &p;
+    }
   }
   return nullptr;
 }
@@ -123,7 +141,9 @@ const PluginLibrary* PluginRegistry::find(avm_family family, const std::string& 
 std::vector<const PluginLibrary*> PluginRegistry::find_by_name(const std::string& name) const {
   std::vector<const PluginLibrary*> found;
   for (const auto& p : plugins_) {
-    if (p.info().name == name) found.push_back(&p);
+    if (p.info().name == name) {
+      found.push_back(&p);
+    }
   }
   return found;
 }
@@ -147,7 +167,9 @@ PluginInstance PluginRegistry::create_composed(avm_family family, const std::str
   if (library == nullptr) {
     std::string available;
     for (const auto& p : plugins_) {
-      if (p.info().family == family) available += (available.empty() ? "" : ", ") + p.info().name;
+      if (p.info().family == family) {
+        available += (available.empty() ? "" : ", ") + p.info().name;
+      }
     }
     throw sdk::invalid_argument(std::string("no ") + family_name + " plugin named '" + name +
                                 "' (available: " + (available.empty() ? "none" : available) + ")");
@@ -157,7 +179,9 @@ PluginInstance PluginRegistry::create_composed(avm_family family, const std::str
       sdk::validate_params(library->info().params, params.view());
   if (!problems.empty()) {
     std::string message = who + ": ";
-    for (size_t i = 0; i < problems.size(); ++i) message += (i ? "; " : "") + problems[i];
+    for (size_t i = 0; i < problems.size(); ++i) {
+      message += (i ? "; " : "") + problems[i];
+    }
     throw sdk::invalid_argument(message);
   }
 
@@ -192,8 +216,9 @@ PluginInstance PluginRegistry::create_composed(avm_family family, const std::str
     throw sdk::Error(status, who + ": create failed: " +
                                  (error.message[0] ? error.message : sdk::status_name(status)));
   }
-  if (instance == nullptr)
+  if (instance == nullptr) {
     throw sdk::Error(AVM_ERROR_RUNTIME, who + ": create returned no instance");
+  }
   return PluginInstance(*library, std::move(owned), std::move(host), instance);
 }
 

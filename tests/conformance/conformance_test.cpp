@@ -29,7 +29,9 @@ const plugin::PluginRegistry& registry() {
     std::stringstream list(env != nullptr ? env : AVM_CONFORMANCE_DEFAULT_DIRS);
     plugin::DiscoveryOptions options;
     for (std::string dir; std::getline(list, dir, ':');) {
-      if (!dir.empty()) options.plugin_dirs.push_back(dir);
+      if (!dir.empty()) {
+        options.plugin_dirs.push_back(dir);
+      }
     }
     options.use_environment = options.use_executable_dir = options.use_install_prefix = false;
     return plugin::PluginRegistry::discover(options);
@@ -48,7 +50,9 @@ void PrintTo(const PluginCase& c, std::ostream* os) {
 
 std::vector<PluginCase> cases() {
   std::vector<PluginCase> out;
-  for (const auto& p : registry().plugins()) out.push_back({p.info().family, p.info().name});
+  for (const auto& p : registry().plugins()) {
+    out.push_back({p.info().family, p.info().name});
+  }
   return out;
 }
 
@@ -80,7 +84,9 @@ avm_status create_directly(const plugin::PluginLibrary& library, const sdk::Para
   args.instance_name = "conformance";
   avm_instance* instance = nullptr;
   const avm_status status = library.table().create(&args, &instance, error);
-  if (status == AVM_OK && instance != nullptr) library.table().destroy(instance);
+  if (status == AVM_OK && instance != nullptr) {
+    library.table().destroy(instance);
+  }
   return status;
 }
 
@@ -124,7 +130,9 @@ TEST_P(Conformance, IdenticalInputGivesIdenticalOutput) {
   const plugin::PluginInstance a = registry().create(GetParam().family, GetParam().name, {});
   const plugin::PluginInstance b = registry().create(GetParam().family, GetParam().name, {});
   const auto first = exercise(a);
-  if (!first) GTEST_SKIP() << sdk::family_name(GetParam().family) << " has no exercise yet";
+  if (!first) {
+    GTEST_SKIP() << sdk::family_name(GetParam().family) << " has no exercise yet";
+  }
   EXPECT_EQ(*first, *exercise(a)) << "the same instance, called twice";
   EXPECT_EQ(*first, *exercise(b)) << "a second instance";
 }
@@ -134,7 +142,9 @@ GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(Conformance);
 
 TEST(ConformanceSuite, FindsPluginsAndNoneIsRefused) {
   EXPECT_FALSE(registry().plugins().empty()) << "no plugins discovered";
-  for (const auto& r : registry().refused()) ADD_FAILURE() << r.message();
+  for (const auto& r : registry().refused()) {
+    ADD_FAILURE() << r.message();
+  }
 }
 
 }  // namespace

@@ -22,7 +22,9 @@ void append_image(std::string* out, const avm_image_view& view) {
   append(out, view.width);
   append(out, view.height);
   append(out, view.format);
-  if (view.data == nullptr) return;
+  if (view.data == nullptr) {
+    return;
+  }
   const size_t row = static_cast<size_t>(view.width) * sdk::bytes_per_pixel(view.format);
   for (int32_t r = 0; r < view.height; ++r) {
     out->append(
@@ -37,9 +39,15 @@ sdk::Image test_image(avm_pixel_format format) {
   for (int32_t r = 0; r < image.height(); ++r) {
     for (int32_t c = 0; c < image.width(); ++c) {
       int v = (r + c) % 96;
-      if (c >= 70 && c < 78) v = 240;
-      if (r > 80 && c < 40 && ((r / 8 + c / 8) % 2 == 0)) v = 200;
-      for (int k = 0; k < bpp; ++k) image.row(r)[c * bpp + k] = static_cast<uint8_t>(v + 5 * k);
+      if (c >= 70 && c < 78) {
+        v = 240;
+      }
+      if (r > 80 && c < 40 && ((r / 8 + c / 8) % 2 == 0)) {
+        v = 200;
+      }
+      for (int k = 0; k < bpp; ++k) {
+        image.row(r)[c * bpp + k] = static_cast<uint8_t>(v + 5 * k);
+      }
     }
   }
   image.set_stamp_ns(1'000'000'000);
@@ -74,7 +82,9 @@ std::string exercise_camera(const sdk::CameraModel& model) {
   for (int32_t v = 0; v < size.height; v += std::max(1, size.height / 8)) {
     for (int32_t u = 0; u < size.width; u += std::max(1, size.width / 8)) {
       sdk::Vec3 ray{};
-      if (!model.unproject({double(u), double(v)}, &ray)) continue;
+      if (!model.unproject({double(u), double(v)}, &ray)) {
+        continue;
+      }
       EXPECT_NEAR(std::hypot(ray[0], ray[1], ray[2]), 1.0, 1e-9) << "pixel " << u << "," << v;
       sdk::Vec2 back{};
       if (!model.project({3.0 * ray[0], 3.0 * ray[1], 3.0 * ray[2]}, &back)) {

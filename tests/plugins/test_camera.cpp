@@ -44,7 +44,9 @@ class TestPinhole final : public avm::sdk::CameraModelPlugin {
   }
 
   bool project(const avm::sdk::Vec3& p, avm::sdk::Vec2* uv) const override {
-    if (!(p[2] > 1e-9)) return false;
+    if (!(p[2] > 1e-9)) {
+      return false;
+    }
     (*uv)[0] = fx_ * p[0] / p[2] + cx_;
     (*uv)[1] = fy_ * p[1] / p[2] + cy_;
     return true;

@@ -34,7 +34,9 @@ class ShiftedCamera final : public avm::sdk::CameraModelPlugin {
   }
 
   bool project(const avm::sdk::Vec3& p, avm::sdk::Vec2* uv) const override {
-    if (!inner_.project(p, uv)) return false;
+    if (!inner_.project(p, uv)) {
+      return false;
+    }
     (*uv)[0] += du_;
     return true;
   }

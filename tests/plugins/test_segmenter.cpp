@@ -33,7 +33,9 @@ class ThresholdSegmenter final : public avm::sdk::SegmenterPlugin {
       uint8_t* out = labels_.row(r);
       for (int32_t c = 0; c < bev.width; ++c) {
         int gray = 0;
-        for (int k = 0; k < bpp; ++k) gray += in[c * bpp + k];
+        for (int k = 0; k < bpp; ++k) {
+          gray += in[c * bpp + k];
+        }
         out[c] = gray / bpp > threshold_ ? class_id_ : 0;
       }
     }

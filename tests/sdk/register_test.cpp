@@ -17,7 +17,9 @@ namespace {
 class InvertSegmenter final : public avm::sdk::SegmenterPlugin {
  public:
   explicit InvertSegmenter(const avm::sdk::PluginContext& context) : SegmenterPlugin(context) {
-    if (params().get_string("fail") == "constructor") throw std::runtime_error("refused");
+    if (params().get_string("fail") == "constructor") {
+      throw std::runtime_error("refused");
+    }
   }
   static avm::sdk::PluginInfo info() {
     using avm::sdk::ParamSpec;
@@ -27,11 +29,14 @@ class InvertSegmenter final : public avm::sdk::SegmenterPlugin {
             {ParamSpec::Enum("fail", "never", {"never", "constructor", "call"}, "where to fail")}};
   }
   avm_image_view segment(const avm_image_view& bev) override {
-    if (params().get_string("fail") == "call") throw avm::sdk::invalid_argument("bad frame");
+    if (params().get_string("fail") == "call") {
+      throw avm::sdk::invalid_argument("bad frame");
+    }
     out_.reset(bev.width, bev.height, AVM_PIXEL_LABEL8);
     for (int32_t r = 0; r < bev.height; ++r) {
-      for (int32_t c = 0; c < bev.width; ++c)
+      for (int32_t c = 0; c < bev.width; ++c) {
         out_.row(r)[c] = 255 - bev.data[r * bev.stride_bytes + c];
+      }
     }
     return out_.view();
   }

@@ -34,19 +34,18 @@ class EquidistantCamera final : public avm::sdk::CameraModelPlugin {
 
   bool project(const avm::sdk::Vec3& p, avm::sdk::Vec2* uv) const override {
     const double r = std::hypot(p[0], p[1]), theta = std::atan2(r, p[2]);
-    if (theta > max_theta_ || (r == 0.0 && p[2] <= 0.0)) return false;
+    const bool valid = theta <= max_theta_ && (r > 0.0 || p[2] > 0.0);
     const double s = r > 1e-12 ? theta / r : 1.0 / p[2];  // θ/r → 1/z on the axis
-    *uv = {fx_ * s * p[0] + cx_, fy_ * s * p[1] + cy_};
-    return true;
+    if (valid) *uv = {fx_ * s * p[0] + cx_, fy_ * s * p[1] + cy_};
+    return valid;
   }
 
   bool unproject(const avm::sdk::Vec2& uv, avm::sdk::Vec3* ray) const override {
     const double mx = (uv[0] - cx_) / fx_, my = (uv[1] - cy_) / fy_;
     const double theta = std::hypot(mx, my);
-    if (theta > max_theta_) return false;
     const double s = theta > 1e-12 ? std::sin(theta) / theta : 1.0;
-    *ray = {s * mx, s * my, std::cos(theta)};
-    return true;
+    if (theta <= max_theta_) *ray = {s * mx, s * my, std::cos(theta)};
+    return theta <= max_theta_;
   }
 
   avm::sdk::ImageSize image_size() const override { return size_; }

@@ -64,7 +64,9 @@ class CameraModelPlugin : public Plugin {
         for (size_t i = 0; i < count; ++i) {
           Vec3 ray{0.0, 0.0, 0.0};
           valid[i] = self.unproject({uv[2 * i], uv[2 * i + 1]}, &ray) ? 1 : 0;
-          for (int k = 0; k < 3; ++k) rays[3 * i + k] = ray[k];
+          for (int k = 0; k < 3; ++k) {
+            rays[3 * i + k] = ray[k];
+          }
         }
       });
     };

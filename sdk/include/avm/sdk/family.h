@@ -33,14 +33,18 @@ inline constexpr std::array<FamilyName, 8> kFamilies = {{
 // nullptr for a value no family has.
 inline const char* family_name(uint32_t family) {
   for (const auto& f : kFamilies) {
-    if (f.family == family) return f.name;
+    if (f.family == family) {
+      return f.name;
+    }
   }
   return nullptr;
 }
 
 inline std::optional<avm_family> family_from_name(const char* name) {
   for (const auto& f : kFamilies) {
-    if (std::strcmp(f.name, name) == 0) return f.family;
+    if (std::strcmp(f.name, name) == 0) {
+      return f.family;
+    }
   }
   return std::nullopt;
 }

@@ -56,7 +56,9 @@ class FlareRemoverPlugin : public Plugin {
         check_image_view(*bev, "flare remover input");
         const FlareRemoval result = family_of<FlareRemoverPlugin>(instance).remove(*bev);
         *bev_out = result.bev;
-        if (mask_out != nullptr) *mask_out = result.mask;
+        if (mask_out != nullptr) {
+          *mask_out = result.mask;
+        }
       });
     };
   }

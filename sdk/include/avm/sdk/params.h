@@ -133,7 +133,9 @@ class ParamValue {
     v.array_rows = rows_;
     v.array_cols = cols_;
     string_ptrs_.clear();
-    for (const auto& s : strings_) string_ptrs_.push_back(s.c_str());
+    for (const auto& s : strings_) {
+      string_ptrs_.push_back(s.c_str());
+    }
     v.string_list = string_ptrs_.empty() ? nullptr : string_ptrs_.data();
     v.string_count = string_ptrs_.size();
     return v;
@@ -154,12 +156,16 @@ class ParamValue {
         return "\"" + string_ + "\"";
       case AVM_PARAM_DOUBLE_ARRAY: {
         std::string s = "[";
-        for (size_t i = 0; i < array_.size(); ++i) s += (i ? ", " : "") + format_double(array_[i]);
+        for (size_t i = 0; i < array_.size(); ++i) {
+          s += (i ? ", " : "") + format_double(array_[i]);
+        }
         return s + "]";
       }
       case AVM_PARAM_STRING_LIST: {
         std::string s = "[";
-        for (size_t i = 0; i < strings_.size(); ++i) s += (i ? ", \"" : "\"") + strings_[i] + "\"";
+        for (size_t i = 0; i < strings_.size(); ++i) {
+          s += (i ? ", \"" : "\"") + strings_[i] + "\"";
+        }
         return s + "]";
       }
     }
@@ -177,7 +183,9 @@ class ParamValue {
     for (int precision = 1; precision < 17; ++precision) {
       char shorter[32];
       std::snprintf(shorter, sizeof shorter, "%.*g", precision, v);
-      if (std::strtod(shorter, nullptr) == v) return shorter;
+      if (std::strtod(shorter, nullptr) == v) {
+        return shorter;
+      }
     }
     return buf;
   }
@@ -267,7 +275,9 @@ struct ParamSpec {
     s.has_range = c.has_range != 0;
     s.min_value = c.min_value;
     s.max_value = c.max_value;
-    for (size_t i = 0; i < c.enum_count; ++i) s.enum_values.emplace_back(c.enum_values[i]);
+    for (size_t i = 0; i < c.enum_count; ++i) {
+      s.enum_values.emplace_back(c.enum_values[i]);
+    }
     s.shape_rows = c.shape_rows;
     s.shape_cols = c.shape_cols;
     s.unit = c.unit ? c.unit : "";
@@ -280,7 +290,9 @@ struct ParamSpec {
     std::string e = param_type_name(type());
     if (type() == AVM_PARAM_ENUM) {
       e += " {";
-      for (size_t i = 0; i < enum_values.size(); ++i) e += (i ? ", " : "") + enum_values[i];
+      for (size_t i = 0; i < enum_values.size(); ++i) {
+        e += (i ? ", " : "") + enum_values[i];
+      }
       e += "}";
     }
     if (type() == AVM_PARAM_DOUBLE_ARRAY) {
@@ -291,7 +303,9 @@ struct ParamSpec {
       e += " in [" + ParamValue::format_double(min_value) + ", " +
            ParamValue::format_double(max_value) + "]";
     }
-    if (!unit.empty()) e += " [" + unit + "]";
+    if (!unit.empty()) {
+      e += " [" + unit + "]";
+    }
     return e;
   }
 
@@ -319,14 +333,18 @@ inline std::string check_param_value(const ParamSpec& spec, const ParamValue& va
     const double v = int_for_double || spec.type() == AVM_PARAM_INT64
                          ? static_cast<double>(value.as_int())
                          : value.as_double();
-    if (!std::isfinite(v)) return expected + ", got " + value.to_string();
+    if (!std::isfinite(v)) {
+      return expected + ", got " + value.to_string();
+    }
     if (spec.has_range && (v < spec.min_value || v > spec.max_value)) {
       return expected + ", got " + value.to_string();
     }
   }
   if (spec.type() == AVM_PARAM_ENUM) {
     for (const auto& allowed : spec.enum_values) {
-      if (allowed == value.as_string()) return "";
+      if (allowed == value.as_string()) {
+        return "";
+      }
     }
     return expected + ", got \"" + value.as_string() + "\"";
   }
@@ -340,7 +358,9 @@ inline std::string check_param_value(const ParamSpec& spec, const ParamValue& va
              std::to_string(value.cols());
     }
     for (double v : value.as_array()) {
-      if (!std::isfinite(v)) return expected + " of finite values, got " + value.to_string();
+      if (!std::isfinite(v)) {
+        return expected + " of finite values, got " + value.to_string();
+      }
     }
   }
   return "";
@@ -351,7 +371,9 @@ inline std::string check_param_value(const ParamSpec& spec, const ParamValue& va
 inline std::vector<std::string> validate_params(const std::vector<ParamSpec>& specs,
                                                 const avm_param_set* set) {
   std::vector<std::string> problems;
-  if (set == nullptr) return problems;
+  if (set == nullptr) {
+    return problems;
+  }
   for (size_t i = 0; i < set->count; ++i) {
     const avm_param& given = set->items[i];
     const std::string name = given.name ? given.name : "";
@@ -362,17 +384,23 @@ inline std::vector<std::string> validate_params(const std::vector<ParamSpec>& sp
     }
     const ParamSpec* spec = nullptr;
     for (const auto& s : specs) {
-      if (s.name == name) spec = &s;
+      if (s.name == name) {
+        spec = &s;
+      }
     }
     if (spec == nullptr) {
       std::string known;
-      for (const auto& s : specs) known += (known.empty() ? "" : ", ") + s.name;
+      for (const auto& s : specs) {
+        known += (known.empty() ? "" : ", ") + s.name;
+      }
       problems.push_back("parameter '" + name +
                          "': unknown (known: " + (known.empty() ? "none" : known) + ")");
       continue;
     }
     const std::string what = check_param_value(*spec, ParamValue::FromView(given.value));
-    if (!what.empty()) problems.push_back("parameter '" + name + "': " + what);
+    if (!what.empty()) {
+      problems.push_back("parameter '" + name + "': " + what);
+    }
   }
   return problems;
 }
@@ -384,7 +412,9 @@ class Params {
  public:
   Params() = default;
   Params(const std::vector<ParamSpec>* specs, const avm_param_set* set) : specs_(specs) {
-    if (set == nullptr) return;
+    if (set == nullptr) {
+      return;
+    }
     for (size_t i = 0; i < set->count; ++i) {
       names_.emplace_back(set->items[i].name ? set->items[i].name : "");
       values_.push_back(ParamValue::FromView(set->items[i].value));
@@ -393,18 +423,24 @@ class Params {
 
   const ParamValue& get(const std::string& name) const {
     for (size_t i = 0; i < names_.size(); ++i) {
-      if (names_[i] == name) return values_[i];
+      if (names_[i] == name) {
+        return values_[i];
+      }
     }
     if (specs_ != nullptr) {
       for (const auto& s : *specs_) {
-        if (s.name == name) return s.default_value;
+        if (s.name == name) {
+          return s.default_value;
+        }
       }
     }
     throw invalid_argument("parameter '" + name + "': not declared by the plugin");
   }
   bool is_set(const std::string& name) const {
     for (const auto& n : names_) {
-      if (n == name) return true;
+      if (n == name) {
+        return true;
+      }
     }
     return false;
   }
@@ -412,7 +448,9 @@ class Params {
   int64_t get_int(const std::string& name) const { return typed(name, AVM_PARAM_INT64).as_int(); }
   double get_double(const std::string& name) const {
     const ParamValue& v = get(name);
-    if (v.type() == AVM_PARAM_INT64) return static_cast<double>(v.as_int());
+    if (v.type() == AVM_PARAM_INT64) {
+      return static_cast<double>(v.as_int());
+    }
     return typed(name, AVM_PARAM_DOUBLE).as_double();
   }
   const std::string& get_string(const std::string& name) const {
@@ -432,7 +470,9 @@ class Params {
  private:
   const ParamValue& typed(const std::string& name, avm_param_type type) const {
     const ParamValue& v = get(name);
-    if (v.type() != type) throw mismatch(name, type, v);
+    if (v.type() != type) {
+      throw mismatch(name, type, v);
+    }
     return v;
   }
   static Error mismatch(const std::string& name, avm_param_type wanted, const ParamValue& v) {

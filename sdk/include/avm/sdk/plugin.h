@@ -57,8 +57,9 @@ class HostInstance {
 
  private:
   void reset() {
-    if (host_ != nullptr && ref_.instance != nullptr)
+    if (host_ != nullptr && ref_.instance != nullptr) {
       host_->destroy_instance(host_->context, &ref_);
+    }
     ref_ = avm_instance_ref{};
   }
   const avm_host_services* host_ = nullptr;

@@ -55,12 +55,16 @@ const PluginInfo& plugin_info() {
 template <typename T>
 avm_status create(const avm_create_args* args, avm_instance** out, avm_error* error) {
   return guard(error, [&] {
-    if (args == nullptr || out == nullptr) throw invalid_argument("create: null argument");
+    if (args == nullptr || out == nullptr) {
+      throw invalid_argument("create: null argument");
+    }
     const PluginInfo& info = plugin_info<T>();
     const std::vector<std::string> problems = validate_params(info.params, args->params);
     if (!problems.empty()) {
       std::string message;
-      for (const auto& p : problems) message += (message.empty() ? "" : "; ") + p;
+      for (const auto& p : problems) {
+        message += (message.empty() ? "" : "; ") + p;
+      }
       throw invalid_argument(message);
     }
     const PluginContext context(args, &info.params);
@@ -85,10 +89,14 @@ class Registration {
 
     enum_ptrs_.resize(info_.params.size());
     // Own copies: the views below point into them, and nothing else ever rebuilds their views.
-    for (const auto& s : info_.params) defaults_.push_back(s.default_value);
+    for (const auto& s : info_.params) {
+      defaults_.push_back(s.default_value);
+    }
     for (size_t i = 0; i < info_.params.size(); ++i) {
       const ParamSpec& s = info_.params[i];
-      for (const auto& e : s.enum_values) enum_ptrs_[i].push_back(e.c_str());
+      for (const auto& e : s.enum_values) {
+        enum_ptrs_[i].push_back(e.c_str());
+      }
       avm_param_spec c{};
       c.name = s.name.c_str();
       c.type = s.type();

@@ -40,7 +40,9 @@ class SourcePlugin : public Plugin {
       bool more = false;
       const avm_status status =
           guard(error, [&] { more = family_of<SourcePlugin>(instance).next(out); });
-      if (status == AVM_OK && !more) return AVM_ERROR_END_OF_DATA;
+      if (status == AVM_OK && !more) {
+        return AVM_ERROR_END_OF_DATA;
+      }
       return status;
     };
   }
@@ -55,7 +57,9 @@ class Source {
   bool next(avm_source_event* event) const {
     avm_error error{};
     const avm_status status = table_->next(instance_, event, &error);
-    if (status == AVM_ERROR_END_OF_DATA) return false;
+    if (status == AVM_ERROR_END_OF_DATA) {
+      return false;
+    }
     throw_on_error(status, error, "source next");
     return true;
   }

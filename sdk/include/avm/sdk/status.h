@@ -56,7 +56,9 @@ inline const char* status_name(avm_status status) {
 
 // Copies `message` into `error` (which may be null), truncating to its capacity.
 inline void write_error(avm_error* error, const std::string& message) {
-  if (error == nullptr) return;
+  if (error == nullptr) {
+    return;
+  }
   const size_t n = std::min(message.size(), size_t{AVM_ERROR_MESSAGE_CAPACITY - 1});
   std::memcpy(error->message, message.data(), n);
   error->message[n] = '\0';
@@ -83,7 +85,9 @@ avm_status guard(avm_error* error, Body&& body) noexcept {
 
 // Host or client side: throws Error(status, "<what>: <message>") unless status is AVM_OK.
 inline void throw_on_error(avm_status status, const avm_error& error, const std::string& what) {
-  if (status == AVM_OK) return;
+  if (status == AVM_OK) {
+    return;
+  }
   std::string message = what + ": ";
   message += error.message[0] != '\0' ? error.message : status_name(status);
   throw Error(status, message);
