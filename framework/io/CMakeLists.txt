@@ -1,11 +1,13 @@
 # SPDX-License-Identifier: Apache-2.0
 # Copyright 2026 The avm-slam Authors
-# avm_io: trajectory files (TUM). Headers are included as "framework/io/<name>.h".
+# avm_io: trajectory files (TUM) and run directories. Headers are included as "framework/io/<name>.h".
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_library(avm_io STATIC
+  run_directory.cpp
   tum_trajectory.cpp)
 target_include_directories(avm_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(avm_io PUBLIC Eigen3::Eigen)
+target_link_libraries(avm_io PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_features(avm_io PUBLIC cxx_std_17)
 avm_set_warnings(avm_io)

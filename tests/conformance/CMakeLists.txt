@@ -7,5 +7,5 @@
 avm_add_test(avm_conformance_test SOURCES conformance_test.cpp family_exercise.cpp
              LIBS avm_plugin)
 target_compile_definitions(avm_conformance_test PRIVATE
-  AVM_CONFORMANCE_DEFAULT_DIRS="${AVM_PLUGIN_OUTPUT_DIR}:${AVM_TEST_PLUGIN_DIR}/good")
+  AVM_CONFORMANCE_DEFAULT_DIRS="${AVM_PLUGIN_OUTPUT_DIR}:${AVM_TEST_PLUGIN_DIR}/good:${AVM_TEST_PLUGIN_DIR}/runtime")
 add_dependencies(avm_conformance_test avm_test_plugins)

@@ -66,3 +66,8 @@ add_custom_target(avm_test_plugins DEPENDS
   test_broken_small_table test_broken_unknown_family test_broken_missing_query
   test_broken_unresolved test_static_segfault test_static_throw test_survivor_crashing
   test_shadow_pinhole)
+
+# runtime/: a synthetic sensor source and a dead-reckoning fusion mode (runtime tests).
+avm_test_plugin(test_sensor_source runtime SOURCES test_sensor_source.cpp)
+avm_test_plugin(test_fusion_mode runtime SOURCES test_fusion_mode.cpp)
+add_dependencies(avm_test_plugins test_sensor_source test_fusion_mode)
