@@ -115,7 +115,7 @@ Alignment AlignSE2(const Eigen::Matrix3Xd& p_world, const Eigen::Matrix3Xd& p_re
 
 }  // namespace
 
-std::string_view ToString(AlignmentMode mode) {
+std::string_view to_string(AlignmentMode mode) {
   switch (mode) {
     case AlignmentMode::kNone:
       return "none";
@@ -127,10 +127,10 @@ std::string_view ToString(AlignmentMode mode) {
   return "unknown";
 }
 
-AlignmentMode ParseAlignmentMode(std::string_view text) {
+AlignmentMode parse_alignment_mode(std::string_view text) {
   for (const AlignmentMode mode :
        {AlignmentMode::kNone, AlignmentMode::kSE2, AlignmentMode::kSE3}) {
-    if (text == ToString(mode)) {
+    if (text == to_string(mode)) {
       return mode;
     }
   }
@@ -138,7 +138,7 @@ AlignmentMode ParseAlignmentMode(std::string_view text) {
                               "': expected none, se2 or se3");
 }
 
-Alignment AlignPositions(const Eigen::Matrix3Xd& p_world, const Eigen::Matrix3Xd& p_ref,
+Alignment align_positions(const Eigen::Matrix3Xd& p_world, const Eigen::Matrix3Xd& p_ref,
                          const AlignmentOptions& options) {
   if (p_world.cols() != p_ref.cols()) {
     throw std::invalid_argument("alignment: " + std::to_string(p_world.cols()) +

@@ -24,9 +24,9 @@ namespace avm::eval {
 enum class AlignmentMode { kNone, kSE2, kSE3 };
 
 // "none", "se2", "se3".
-std::string_view ToString(AlignmentMode mode);
-// Inverse of ToString; throws std::invalid_argument naming the accepted values.
-AlignmentMode ParseAlignmentMode(std::string_view text);
+std::string_view to_string(AlignmentMode mode);
+// Inverse of to_string; throws std::invalid_argument naming the accepted values.
+AlignmentMode parse_alignment_mode(std::string_view text);
 
 struct AlignmentOptions {
   AlignmentMode mode = AlignmentMode::kSE3;
@@ -55,7 +55,7 @@ struct Alignment {
 // Aligns p_ref (3 x N, estimate, column k paired with column k of p_world) to p_world (3 x N,
 // ground truth). Throws std::invalid_argument when the sizes differ, N == 0, a value is not
 // finite or an option is out of range.
-Alignment AlignPositions(const Eigen::Matrix3Xd& p_world, const Eigen::Matrix3Xd& p_ref,
+Alignment align_positions(const Eigen::Matrix3Xd& p_world, const Eigen::Matrix3Xd& p_ref,
                          const AlignmentOptions& options = {});
 
 }  // namespace avm::eval

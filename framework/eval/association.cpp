@@ -42,14 +42,14 @@ std::vector<std::size_t> NearestIndices(const std::vector<io::StampedPose>& from
 
 }  // namespace
 
-void ValidateTrajectory(const std::vector<io::StampedPose>& trajectory, const std::string& what) {
+void validate_trajectory(const std::vector<io::StampedPose>& trajectory, const std::string& what) {
   if (trajectory.empty()) {
     throw std::invalid_argument(what + " trajectory is empty");
   }
   for (std::size_t i = 0; i < trajectory.size(); ++i) {
     const io::StampedPose& pose = trajectory[i];
     const std::string where =
-        what + " pose " + std::to_string(i) + " (stamp " + io::FormatTumStamp(pose.stamp_ns) + ")";
+        what + " pose " + std::to_string(i) + " (stamp " + io::format_tum_stamp(pose.stamp_ns) + ")";
     if (!pose.p_ref_body.allFinite() || !pose.q_ref_body.coeffs().allFinite()) {
       throw std::invalid_argument(where + " has a non-finite value");
     }
@@ -59,20 +59,20 @@ void ValidateTrajectory(const std::vector<io::StampedPose>& trajectory, const st
     }
     if (i > 0 && pose.stamp_ns <= trajectory[i - 1].stamp_ns) {
       throw std::invalid_argument(where + " is not later than the previous pose (stamp " +
-                                  io::FormatTumStamp(trajectory[i - 1].stamp_ns) + ")");
+                                  io::format_tum_stamp(trajectory[i - 1].stamp_ns) + ")");
     }
   }
 }
 
-Association AssociateByStamp(const std::vector<io::StampedPose>& ground_truth,
+Association associate_by_stamp(const std::vector<io::StampedPose>& ground_truth,
                              const std::vector<io::StampedPose>& estimate,
                              const AssociationOptions& options) {
   if (options.max_dt_ns < 0) {
     throw std::invalid_argument("association max_dt_ns must be >= 0, got " +
                                 std::to_string(options.max_dt_ns));
   }
-  ValidateTrajectory(ground_truth, "ground truth");
-  ValidateTrajectory(estimate, "estimated");
+  validate_trajectory(ground_truth, "ground truth");
+  validate_trajectory(estimate, "estimated");
 
   const std::vector<std::size_t> gt_to_est = NearestIndices(ground_truth, estimate);
   const std::vector<std::size_t> est_to_gt = NearestIndices(estimate, ground_truth);
@@ -90,7 +90,7 @@ Association AssociateByStamp(const std::vector<io::StampedPose>& ground_truth,
   return association;
 }
 
-void ValidateMatchedTrajectory(const MatchedTrajectory& matched, const std::string& metric) {
+void validate_matched_trajectory(const MatchedTrajectory& matched, const std::string& metric) {
   const std::size_t n = matched.size();
   if (n == 0) {
     throw std::invalid_argument(metric + ": no associated pose pairs");
@@ -104,19 +104,19 @@ void ValidateMatchedTrajectory(const MatchedTrajectory& matched, const std::stri
     if (!matched.T_world_body[k].matrix().allFinite() ||
         !matched.T_ref_body[k].matrix().allFinite()) {
       throw std::invalid_argument(metric + ": pose pair " + std::to_string(k) + " (stamp " +
-                                  io::FormatTumStamp(matched.stamps_ns[k]) +
+                                  io::format_tum_stamp(matched.stamps_ns[k]) +
                                   ") has a non-finite value");
     }
   }
 }
 
-MatchedTrajectory MatchTrajectories(const std::vector<io::StampedPose>& ground_truth,
+MatchedTrajectory match_trajectories(const std::vector<io::StampedPose>& ground_truth,
                                     const std::vector<io::StampedPose>& estimate,
                                     const AssociationOptions& options) {
-  const Association association = AssociateByStamp(ground_truth, estimate, options);
+  const Association association = associate_by_stamp(ground_truth, estimate, options);
   if (association.pairs.empty()) {
     throw std::invalid_argument(
-        "no estimated pose within " + io::FormatTumStamp(options.max_dt_ns) +
+        "no estimated pose within " + io::format_tum_stamp(options.max_dt_ns) +
         " s of any ground-truth pose (" + std::to_string(ground_truth.size()) + " ground-truth, " +
         std::to_string(estimate.size()) + " estimated poses)");
   }

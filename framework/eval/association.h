@@ -36,14 +36,14 @@ struct Association {
 // Checks that a trajectory is non-empty, strictly increasing in time and finite, with unit
 // quaternions (|norm - 1| <= 1e-6). Throws std::invalid_argument naming `what` (e.g. "ground
 // truth") and the offending index and stamp.
-void ValidateTrajectory(const std::vector<io::StampedPose>& trajectory, const std::string& what);
+void validate_trajectory(const std::vector<io::StampedPose>& trajectory, const std::string& what);
 
 // Pairs ground-truth pose i with estimate j when j is the estimate nearest in time to i, i is
 // the ground-truth pose nearest to j (equidistant: the earlier one), and |dt| <= max_dt_ns.
 // The pairing is one-to-one and order-preserving. Validates both trajectories
-// (ValidateTrajectory) and options.max_dt_ns >= 0 (std::invalid_argument); an association with
+// (validate_trajectory) and options.max_dt_ns >= 0 (std::invalid_argument); an association with
 // zero pairs is returned, not thrown: the metrics that need pairs throw.
-Association AssociateByStamp(const std::vector<io::StampedPose>& ground_truth,
+Association associate_by_stamp(const std::vector<io::StampedPose>& ground_truth,
                              const std::vector<io::StampedPose>& estimate,
                              const AssociationOptions& options = {});
 
@@ -63,11 +63,11 @@ struct MatchedTrajectory {
 
 // Checks what every metric on a MatchedTrajectory needs: at least one pair, the three vectors
 // of equal size, finite poses. Throws std::invalid_argument prefixed with `metric` ("ATE: ...").
-void ValidateMatchedTrajectory(const MatchedTrajectory& matched, const std::string& metric);
+void validate_matched_trajectory(const MatchedTrajectory& matched, const std::string& metric);
 
-// AssociateByStamp, then the pose pairs. Throws std::invalid_argument when no pair is found
+// associate_by_stamp, then the pose pairs. Throws std::invalid_argument when no pair is found
 // ("no estimated pose within 0.010000000 s of any ground-truth pose").
-MatchedTrajectory MatchTrajectories(const std::vector<io::StampedPose>& ground_truth,
+MatchedTrajectory match_trajectories(const std::vector<io::StampedPose>& ground_truth,
                                     const std::vector<io::StampedPose>& estimate,
                                     const AssociationOptions& options = {});
 

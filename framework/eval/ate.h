@@ -38,11 +38,11 @@ struct AteResult {
 };
 
 // ATE of `estimate` against `ground_truth`. Throws std::invalid_argument for invalid input
-// (see ValidateTrajectory) or when no pose pair is associated.
-AteResult ComputeAte(const std::vector<io::StampedPose>& ground_truth,
+// (see validate_trajectory) or when no pose pair is associated.
+AteResult compute_ate(const std::vector<io::StampedPose>& ground_truth,
                      const std::vector<io::StampedPose>& estimate, const AteOptions& options = {});
 
 // ATE of already associated poses (non-empty).
-AteResult ComputeAte(const MatchedTrajectory& matched, const AlignmentOptions& options = {});
+AteResult compute_ate(const MatchedTrajectory& matched, const AlignmentOptions& options = {});
 
 }  // namespace avm::eval

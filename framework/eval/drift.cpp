@@ -10,28 +10,28 @@
 
 namespace avm::eval {
 
-DriftResult ComputeDrift(const std::vector<io::StampedPose>& ground_truth,
+DriftResult compute_drift(const std::vector<io::StampedPose>& ground_truth,
                          const std::vector<io::StampedPose>& estimate,
                          const AssociationOptions& options) {
-  return ComputeDrift(MatchTrajectories(ground_truth, estimate, options));
+  return compute_drift(match_trajectories(ground_truth, estimate, options));
 }
 
-DriftResult ComputeDrift(const MatchedTrajectory& matched) {
+DriftResult compute_drift(const MatchedTrajectory& matched) {
   const std::size_t n = matched.size();
-  ValidateMatchedTrajectory(matched, "drift");
+  validate_matched_trajectory(matched, "drift");
   DriftResult result;
   result.matched = n;
   result.unmatched_ground_truth = matched.unmatched_ground_truth;
   result.unmatched_estimate = matched.unmatched_estimate;
   result.T_world_ref = matched.T_world_body.front() * matched.T_ref_body.front().inverse();
-  result.path_length_m = CumulativePathLength(matched.T_world_body).back();
+  result.path_length_m = cumulative_path_length(matched.T_world_body).back();
 
   const Eigen::Isometry3d& T_world_body_last = matched.T_world_body.back();
   const Eigen::Isometry3d T_world_body_est = result.T_world_ref * matched.T_ref_body.back();
   result.endpoint_translation_error_m =
       (T_world_body_last.translation() - T_world_body_est.translation()).norm();
   result.endpoint_rotation_error_deg =
-      RotationAngle(T_world_body_last.rotation().transpose() * T_world_body_est.rotation()) *
+      rotation_angle(T_world_body_last.rotation().transpose() * T_world_body_est.rotation()) *
       kDegPerRad;
   result.drift_percent = result.path_length_m > 0.0
                              ? 100.0 * result.endpoint_translation_error_m / result.path_length_m

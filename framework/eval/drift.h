@@ -34,12 +34,12 @@ struct DriftResult {
 };
 
 // Drift of `estimate` against `ground_truth`. Throws std::invalid_argument for invalid input
-// (ValidateTrajectory) or when no pose pair is associated.
-DriftResult ComputeDrift(const std::vector<io::StampedPose>& ground_truth,
+// (validate_trajectory) or when no pose pair is associated.
+DriftResult compute_drift(const std::vector<io::StampedPose>& ground_truth,
                          const std::vector<io::StampedPose>& estimate,
                          const AssociationOptions& options = {});
 
 // Drift of already associated poses (non-empty).
-DriftResult ComputeDrift(const MatchedTrajectory& matched);
+DriftResult compute_drift(const MatchedTrajectory& matched);
 
 }  // namespace avm::eval

@@ -10,7 +10,7 @@
 
 namespace avm::eval {
 
-ErrorStatistics ComputeErrorStatistics(const std::vector<double>& errors) {
+ErrorStatistics compute_error_statistics(const std::vector<double>& errors) {
   ErrorStatistics stats;
   stats.count = errors.size();
   if (errors.empty()) {

@@ -19,6 +19,6 @@ struct ErrorStatistics {
 
 // Statistics of `errors` (any order). Throws std::invalid_argument when an error is negative
 // or not finite.
-ErrorStatistics ComputeErrorStatistics(const std::vector<double>& errors);
+ErrorStatistics compute_error_statistics(const std::vector<double>& errors);
 
 }  // namespace avm::eval

@@ -33,7 +33,7 @@ double Ratio(std::size_t numerator, std::size_t denominator) {
 
 }  // namespace
 
-LoopTruthResult EvaluateLoops(const std::vector<LoopClosure>& loops,
+LoopTruthResult evaluate_loops(const std::vector<LoopClosure>& loops,
                               const LoopGroundTruth& ground_truth,
                               const std::set<std::int64_t>& opportunity_keyframe_ids,
                               const LoopTruthOptions& options) {
@@ -60,7 +60,7 @@ LoopTruthResult EvaluateLoops(const std::vector<LoopClosure>& loops,
 
     LoopVerdict verdict;
     verdict.translation_error_m = E.translation().norm();
-    verdict.yaw_error_rad = std::abs(Yaw(E.rotation()));
+    verdict.yaw_error_rad = std::abs(yaw(E.rotation()));
     verdict.is_true = verdict.translation_error_m <= options.max_translation_error_m &&
                       verdict.yaw_error_rad <= options.max_yaw_error_rad;
     result.verdicts.push_back(verdict);

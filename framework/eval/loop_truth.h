@@ -73,7 +73,7 @@ struct LoopTruthResult {
 // Classifies every loop and computes precision and recall. Throws std::invalid_argument when a
 // loop's keyframe or submap has no ground truth, a transform is not finite, or an option is not
 // finite and >= 0.
-LoopTruthResult EvaluateLoops(const std::vector<LoopClosure>& loops,
+LoopTruthResult evaluate_loops(const std::vector<LoopClosure>& loops,
                               const LoopGroundTruth& ground_truth,
                               const std::set<std::int64_t>& opportunity_keyframe_ids,
                               const LoopTruthOptions& options = {});

@@ -36,13 +36,13 @@ RpeSegmentResult EvaluateSegments(const MatchedTrajectory& matched,
     const Eigen::Isometry3d dT_est = matched.T_ref_body[i].inverse() * matched.T_ref_body[j];
     const Eigen::Isometry3d E = dT_gt.inverse() * dT_est;
     translation_errors->push_back(E.translation().norm());
-    rotation_errors->push_back(RotationAngle(E.rotation()) * kDegPerRad);
+    rotation_errors->push_back(rotation_angle(E.rotation()) * kDegPerRad);
   }
 
   RpeSegmentResult segment;
   segment.segment_length_m = d;
-  const ErrorStatistics translation = ComputeErrorStatistics(*translation_errors);
-  const ErrorStatistics rotation = ComputeErrorStatistics(*rotation_errors);
+  const ErrorStatistics translation = compute_error_statistics(*translation_errors);
+  const ErrorStatistics rotation = compute_error_statistics(*rotation_errors);
   segment.segment_count = translation.count;
   segment.translation_rmse_m = translation.rmse;
   segment.translation_rmse_percent = 100.0 * translation.rmse / d;
@@ -55,7 +55,7 @@ RpeSegmentResult EvaluateSegments(const MatchedTrajectory& matched,
 
 }  // namespace
 
-std::vector<double> CumulativePathLength(const std::vector<Eigen::Isometry3d>& T_world_body) {
+std::vector<double> cumulative_path_length(const std::vector<Eigen::Isometry3d>& T_world_body) {
   std::vector<double> s(T_world_body.size(), 0.0);
   for (std::size_t k = 1; k < T_world_body.size(); ++k) {
     s[k] = s[k - 1] + (T_world_body[k].translation() - T_world_body[k - 1].translation()).norm();
@@ -63,16 +63,16 @@ std::vector<double> CumulativePathLength(const std::vector<Eigen::Isometry3d>& T
   return s;
 }
 
-RpeResult ComputeRpe(const std::vector<io::StampedPose>& ground_truth,
+RpeResult compute_rpe(const std::vector<io::StampedPose>& ground_truth,
                      const std::vector<io::StampedPose>& estimate, const RpeOptions& options) {
-  return ComputeRpe(MatchTrajectories(ground_truth, estimate, options.association),
+  return compute_rpe(match_trajectories(ground_truth, estimate, options.association),
                     options.segment_lengths_m);
 }
 
-RpeResult ComputeRpe(const MatchedTrajectory& matched,
+RpeResult compute_rpe(const MatchedTrajectory& matched,
                      const std::vector<double>& segment_lengths_m) {
   const std::size_t n = matched.size();
-  ValidateMatchedTrajectory(matched, "RPE");
+  validate_matched_trajectory(matched, "RPE");
   for (const double d : segment_lengths_m) {
     if (!std::isfinite(d) || d <= 0.0) {
       throw std::invalid_argument("RPE: segment length " + std::to_string(d) +
@@ -83,7 +83,7 @@ RpeResult ComputeRpe(const MatchedTrajectory& matched,
   result.matched = n;
   result.unmatched_ground_truth = matched.unmatched_ground_truth;
   result.unmatched_estimate = matched.unmatched_estimate;
-  const std::vector<double> path_length = CumulativePathLength(matched.T_world_body);
+  const std::vector<double> path_length = cumulative_path_length(matched.T_world_body);
   result.path_length_m = path_length.back();
 
   std::vector<double> translation_errors;

@@ -48,15 +48,15 @@ struct RpeResult {
 };
 
 // RPE of `estimate` against `ground_truth`. Throws std::invalid_argument for invalid input
-// (ValidateTrajectory), no associated pair, or a segment length that is not finite and > 0.
-RpeResult ComputeRpe(const std::vector<io::StampedPose>& ground_truth,
+// (validate_trajectory), no associated pair, or a segment length that is not finite and > 0.
+RpeResult compute_rpe(const std::vector<io::StampedPose>& ground_truth,
                      const std::vector<io::StampedPose>& estimate, const RpeOptions& options = {});
 
 // RPE of already associated poses (non-empty).
-RpeResult ComputeRpe(const MatchedTrajectory& matched,
+RpeResult compute_rpe(const MatchedTrajectory& matched,
                      const std::vector<double>& segment_lengths_m);
 
 // Ground-truth path length s_k at every associated pose [m] (s_0 = 0).
-std::vector<double> CumulativePathLength(const std::vector<Eigen::Isometry3d>& T_world_body);
+std::vector<double> cumulative_path_length(const std::vector<Eigen::Isometry3d>& T_world_body);
 
 }  // namespace avm::eval

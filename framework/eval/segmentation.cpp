@@ -40,19 +40,19 @@ ConfusionMatrix::ConfusionMatrix(const SegmentationOptions& options) : options_(
   counts_.assign(n * (n + 1), 0);
 }
 
-std::size_t ConfusionMatrix::Index(int truth, int column) const {
+std::size_t ConfusionMatrix::index(int truth, int column) const {
   return static_cast<std::size_t>(truth) * static_cast<std::size_t>(options_.num_classes + 1) +
          static_cast<std::size_t>(column);
 }
 
-void ConfusionMatrix::CheckClass(int id, const char* what) const {
+void ConfusionMatrix::check_class(int id, const char* what) const {
   if (id < 0 || id >= options_.num_classes) {
     throw std::invalid_argument(std::string(what) + " class " + std::to_string(id) +
                                 " outside 0.." + std::to_string(options_.num_classes - 1));
   }
 }
 
-void ConfusionMatrix::Accumulate(const LabelImageView& truth, const LabelImageView& prediction) {
+void ConfusionMatrix::accumulate(const LabelImageView& truth, const LabelImageView& prediction) {
   CheckView(truth, "truth");
   CheckView(prediction, "prediction");
   if (truth.width != prediction.width || truth.height != prediction.height) {
@@ -88,26 +88,26 @@ void ConfusionMatrix::Accumulate(const LabelImageView& truth, const LabelImageVi
         continue;
       }
       const int p = p_row[u] < n ? p_row[u] : n;  // column n: invalid prediction
-      ++counts_[Index(t, p)];
+      ++counts_[index(t, p)];
     }
   }
 }
 
-void ConfusionMatrix::Add(int truth, int prediction, std::uint64_t count) {
-  CheckClass(truth, "truth");
+void ConfusionMatrix::add(int truth, int prediction, std::uint64_t count) {
+  check_class(truth, "truth");
   const int n = options_.num_classes;
-  counts_[Index(truth, prediction >= 0 && prediction < n ? prediction : n)] += count;
+  counts_[index(truth, prediction >= 0 && prediction < n ? prediction : n)] += count;
 }
 
 std::uint64_t ConfusionMatrix::count(int truth, int prediction) const {
-  CheckClass(truth, "truth");
-  CheckClass(prediction, "prediction");
-  return counts_[Index(truth, prediction)];
+  check_class(truth, "truth");
+  check_class(prediction, "prediction");
+  return counts_[index(truth, prediction)];
 }
 
 std::uint64_t ConfusionMatrix::invalid_predictions(int truth) const {
-  CheckClass(truth, "truth");
-  return counts_[Index(truth, options_.num_classes)];
+  check_class(truth, "truth");
+  return counts_[index(truth, options_.num_classes)];
 }
 
 std::uint64_t ConfusionMatrix::total_pixels() const {
@@ -118,7 +118,7 @@ std::uint64_t ConfusionMatrix::total_pixels() const {
   return total;
 }
 
-SegmentationMetrics ComputeSegmentationMetrics(const ConfusionMatrix& confusion) {
+SegmentationMetrics compute_segmentation_metrics(const ConfusionMatrix& confusion) {
   const int n = confusion.num_classes();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   SegmentationMetrics metrics;

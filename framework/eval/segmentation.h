@@ -45,11 +45,11 @@ class ConfusionMatrix {
   // Adds every pixel of one frame. Throws std::invalid_argument (and adds nothing) when the
   // images differ in size, a view is malformed (null data with pixels, stride < width) or a
   // truth id is out of range.
-  void Accumulate(const LabelImageView& truth, const LabelImageView& prediction);
+  void accumulate(const LabelImageView& truth, const LabelImageView& prediction);
 
   // Adds `count` pixels of truth class `truth` predicted as `prediction` (for tests and for
   // merging): prediction may be out of range (counted as invalid); truth must be a class id.
-  void Add(int truth, int prediction, std::uint64_t count = 1);
+  void add(int truth, int prediction, std::uint64_t count = 1);
 
   int num_classes() const { return options_.num_classes; }
   const SegmentationOptions& options() const { return options_; }
@@ -63,8 +63,8 @@ class ConfusionMatrix {
   std::uint64_t total_pixels() const;
 
  private:
-  std::size_t Index(int truth, int column) const;
-  void CheckClass(int id, const char* what) const;
+  std::size_t index(int truth, int column) const;
+  void check_class(int id, const char* what) const;
 
   SegmentationOptions options_;
   // Row-major num_classes x (num_classes + 1); the last column holds invalid predictions.
@@ -90,6 +90,6 @@ struct SegmentationMetrics {
   std::uint64_t invalid_predictions = 0;
 };
 
-SegmentationMetrics ComputeSegmentationMetrics(const ConfusionMatrix& confusion);
+SegmentationMetrics compute_segmentation_metrics(const ConfusionMatrix& confusion);
 
 }  // namespace avm::eval

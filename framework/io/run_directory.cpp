@@ -61,7 +61,7 @@ void RunDirectory::write_trajectory(const std::string& relative,
                                     const std::vector<StampedPose>& poses,
                                     const std::vector<std::string>& header_comment) const {
   std::ostringstream text;
-  WriteTumTrajectory(text, poses, header_comment);
+  write_tum_trajectory(text, poses, header_comment);
   write_text(relative, text.str());
 }
 

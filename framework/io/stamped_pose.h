@@ -31,7 +31,7 @@ struct StampedPose {
   }
 
   // Builds a stamped pose from a rigid transform; the rotation part must be orthonormal.
-  static StampedPose FromIsometry(std::int64_t stamp_ns, const Eigen::Isometry3d& T_ref_body) {
+  static StampedPose from_isometry(std::int64_t stamp_ns, const Eigen::Isometry3d& T_ref_body) {
     StampedPose pose;
     pose.stamp_ns = stamp_ns;
     pose.p_ref_body = T_ref_body.translation();

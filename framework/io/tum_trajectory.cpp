@@ -91,7 +91,7 @@ TumFormatError::TumFormatError(const std::string& file, int line, const std::str
       line_(line),
       problem_(problem) {}
 
-std::string FormatTumStamp(std::int64_t stamp_ns) {
+std::string format_tum_stamp(std::int64_t stamp_ns) {
   // The magnitude as unsigned, so that INT64_MIN (whose negation overflows int64) is exact.
   const bool negative = stamp_ns < 0;
   const std::uint64_t magnitude = negative ? ~static_cast<std::uint64_t>(stamp_ns) + 1ULL
@@ -116,7 +116,7 @@ std::string FormatTumStamp(std::int64_t stamp_ns) {
   return std::string(buffer.data(), p);
 }
 
-std::int64_t ParseTumStamp(std::string_view text) {
+std::int64_t parse_tum_stamp(std::string_view text) {
   const auto fail = [&](const std::string& why) {
     return std::invalid_argument("timestamp " + Quoted(text) + " " + why);
   };
@@ -166,8 +166,8 @@ std::int64_t ParseTumStamp(std::string_view text) {
                   : static_cast<std::int64_t>(magnitude);
 }
 
-std::string FormatTumLine(const StampedPose& pose) {
-  std::string line = FormatTumStamp(pose.stamp_ns);
+std::string format_tum_line(const StampedPose& pose) {
+  std::string line = format_tum_stamp(pose.stamp_ns);
   const Eigen::Vector3d& p = pose.p_ref_body;
   const Eigen::Quaterniond& q = pose.q_ref_body;
   for (const double value : {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()}) {
@@ -178,7 +178,7 @@ std::string FormatTumLine(const StampedPose& pose) {
   return line;
 }
 
-std::vector<StampedPose> ParseTumTrajectory(std::istream& in, const std::string& source_name,
+std::vector<StampedPose> parse_tum_trajectory(std::istream& in, const std::string& source_name,
                                             const TumReadOptions& options) {
   std::vector<StampedPose> poses;
   std::string line;
@@ -200,7 +200,7 @@ std::vector<StampedPose> ParseTumTrajectory(std::istream& in, const std::string&
 
     StampedPose pose;
     try {
-      pose.stamp_ns = ParseTumStamp(columns[0]);
+      pose.stamp_ns = parse_tum_stamp(columns[0]);
     } catch (const std::invalid_argument& e) {
       throw fail(e.what());
     }
@@ -225,8 +225,8 @@ std::vector<StampedPose> ParseTumTrajectory(std::istream& in, const std::string&
     }
 
     if (!poses.empty() && pose.stamp_ns <= poses.back().stamp_ns) {
-      throw fail("non-increasing timestamp " + FormatTumStamp(pose.stamp_ns) + " after " +
-                 FormatTumStamp(poses.back().stamp_ns) + " (line " +
+      throw fail("non-increasing timestamp " + format_tum_stamp(pose.stamp_ns) + " after " +
+                 format_tum_stamp(poses.back().stamp_ns) + " (line " +
                  std::to_string(previous_line_number) + ")");
     }
     poses.push_back(pose);
@@ -238,22 +238,22 @@ std::vector<StampedPose> ParseTumTrajectory(std::istream& in, const std::string&
   return poses;
 }
 
-std::vector<StampedPose> ReadTumTrajectory(const std::filesystem::path& path,
+std::vector<StampedPose> read_tum_trajectory(const std::filesystem::path& path,
                                            const TumReadOptions& options) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw std::runtime_error("cannot open trajectory file " + Quoted(path.string()) + ": " +
                              std::strerror(errno));
   }
-  return ParseTumTrajectory(in, path.string(), options);
+  return parse_tum_trajectory(in, path.string(), options);
 }
 
-void WriteTumTrajectory(std::ostream& out, const std::vector<StampedPose>& poses,
+void write_tum_trajectory(std::ostream& out, const std::vector<StampedPose>& poses,
                         const std::vector<std::string>& header_comment) {
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const StampedPose& pose = poses[i];
     const std::string where =
-        "pose " + std::to_string(i) + " (stamp " + FormatTumStamp(pose.stamp_ns) + ")";
+        "pose " + std::to_string(i) + " (stamp " + format_tum_stamp(pose.stamp_ns) + ")";
     if (!AllFinite(pose)) {
       throw std::invalid_argument("cannot write " + where + ": non-finite value");
     }
@@ -264,21 +264,21 @@ void WriteTumTrajectory(std::ostream& out, const std::vector<StampedPose>& poses
     }
     if (i > 0 && pose.stamp_ns <= poses[i - 1].stamp_ns) {
       throw std::invalid_argument("cannot write " + where + ": stamp not greater than " +
-                                  FormatTumStamp(poses[i - 1].stamp_ns));
+                                  format_tum_stamp(poses[i - 1].stamp_ns));
     }
   }
   for (const std::string& comment : header_comment) {
     out << "# " << comment << '\n';
   }
   for (const StampedPose& pose : poses) {
-    out << FormatTumLine(pose);
+    out << format_tum_line(pose);
   }
 }
 
-void WriteTumTrajectory(const std::filesystem::path& path, const std::vector<StampedPose>& poses,
+void write_tum_trajectory(const std::filesystem::path& path, const std::vector<StampedPose>& poses,
                         const std::vector<std::string>& header_comment) {
   std::ostringstream text;
-  WriteTumTrajectory(text, poses, header_comment);
+  write_tum_trajectory(text, poses, header_comment);
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) {
     throw std::runtime_error("cannot open " + Quoted(path.string()) +

@@ -54,36 +54,36 @@ struct TumReadOptions {
 };
 
 // Formats a stamp [ns] as `<sec>.<9 digits>`, exactly (integer arithmetic), any int64.
-std::string FormatTumStamp(std::int64_t stamp_ns);
+std::string format_tum_stamp(std::int64_t stamp_ns);
 
 // Parses `[-]<sec>[.<up to 9 digits>]` into nanoseconds exactly. Throws std::invalid_argument
 // naming the text and the problem (not a decimal number, more than 9 fraction digits, outside
 // the int64 nanosecond range).
-std::int64_t ParseTumStamp(std::string_view text);
+std::int64_t parse_tum_stamp(std::string_view text);
 
 // One TUM line for `pose`, with a trailing '\n'.
-std::string FormatTumLine(const StampedPose& pose);
+std::string format_tum_line(const StampedPose& pose);
 
 // Reads a trajectory from `in`; `source_name` names it in error messages (usually the path).
 // Throws TumFormatError on the first malformed line: wrong column count, a stamp or value that
 // is not a number or not finite, a non-normalizable quaternion, a non-increasing stamp.
-std::vector<StampedPose> ParseTumTrajectory(std::istream& in, const std::string& source_name,
+std::vector<StampedPose> parse_tum_trajectory(std::istream& in, const std::string& source_name,
                                             const TumReadOptions& options = {});
 
 // Reads the file at `path`. Throws std::runtime_error when it cannot be opened or read, and
 // TumFormatError (file = path as given) for malformed content.
-std::vector<StampedPose> ReadTumTrajectory(const std::filesystem::path& path,
+std::vector<StampedPose> read_tum_trajectory(const std::filesystem::path& path,
                                            const TumReadOptions& options = {});
 
 // Writes `poses` to `out`, each `header_comment` line first as "# <line>". Throws
 // std::invalid_argument before writing anything when a pose is not writable: non-finite value,
 // quaternion norm off 1 by more than 1e-6, or a stamp not greater than its predecessor's.
-void WriteTumTrajectory(std::ostream& out, const std::vector<StampedPose>& poses,
+void write_tum_trajectory(std::ostream& out, const std::vector<StampedPose>& poses,
                         const std::vector<std::string>& header_comment = {});
 
 // Writes `poses` to the file at `path` (created or truncated). Throws std::runtime_error when
 // the file cannot be written, std::invalid_argument as above.
-void WriteTumTrajectory(const std::filesystem::path& path, const std::vector<StampedPose>& poses,
+void write_tum_trajectory(const std::filesystem::path& path, const std::vector<StampedPose>& poses,
                         const std::vector<std::string>& header_comment = {});
 
 }  // namespace avm::io

@@ -82,7 +82,7 @@ std::string sensor_mask_names(uint32_t mask) {
   return names.empty() ? "none" : names;
 }
 
-std::string format_stamp(int64_t stamp_ns) { return io::FormatTumStamp(stamp_ns); }
+std::string format_stamp(int64_t stamp_ns) { return io::format_tum_stamp(stamp_ns); }
 
 void copy_event(const avm_source_event& view, SensorEvent* event) {
   const std::optional<Sensor> sensor = sensor_from_kind(static_cast<uint32_t>(view.kind));

@@ -37,7 +37,7 @@ Eigen::Matrix3Xd Apply(const Eigen::Isometry3d& T, const Eigen::Matrix3Xd& p) {
 TEST(Alignment, Se3RecoversAKnownTransform) {
   const Eigen::Isometry3d T_world_ref = MakeTransform(0.7, -0.2, 0.1, {5.0, -3.0, 1.5});
   const Eigen::Matrix3Xd p_ref = Cloud();
-  const Alignment a = AlignPositions(Apply(T_world_ref, p_ref), p_ref);
+  const Alignment a = align_positions(Apply(T_world_ref, p_ref), p_ref);
   EXPECT_EQ(a.mode, AlignmentMode::kSE3);
   EXPECT_FALSE(a.degenerate);
   EXPECT_EQ(a.degenerate_reason, "");
@@ -50,7 +50,7 @@ TEST(Alignment, Se2RecoversYawXyAndTheMeanZOffset) {
   const Eigen::Matrix3Xd p_ref = Cloud();
   AlignmentOptions options;
   options.mode = AlignmentMode::kSE2;
-  const Alignment a = AlignPositions(Apply(T_world_ref, p_ref), p_ref, options);
+  const Alignment a = align_positions(Apply(T_world_ref, p_ref), p_ref, options);
   EXPECT_FALSE(a.degenerate);
   EXPECT_TRUE(a.T_world_ref.isApprox(T_world_ref, 1e-12)) << a.T_world_ref.matrix();
 }
@@ -61,7 +61,7 @@ TEST(Alignment, Se2RotatesOnlyAboutZ) {
   AlignmentOptions options;
   options.mode = AlignmentMode::kSE2;
   const Alignment a =
-      AlignPositions(Apply(MakeTransform(0.3, 0.0, 0.1, {1.0, 2.0, 3.0}), p_ref), p_ref, options);
+      align_positions(Apply(MakeTransform(0.3, 0.0, 0.1, {1.0, 2.0, 3.0}), p_ref), p_ref, options);
   EXPECT_EQ(a.T_world_ref.linear()(2, 2), 1.0);
   EXPECT_EQ(a.T_world_ref.linear()(0, 2), 0.0);
 }
@@ -77,7 +77,7 @@ Eigen::Matrix3Xd StraightDrive() {
 TEST(Alignment, Se3ReportsAStraightDriveAsDegenerateAndAlignsCentroids) {
   const Eigen::Matrix3Xd p_ref = StraightDrive();
   const Eigen::Isometry3d T = MakeTransform(0.5, 0.0, 0.0, {1.0, 2.0, 0.0});
-  const Alignment a = AlignPositions(Apply(T, p_ref), p_ref);
+  const Alignment a = align_positions(Apply(T, p_ref), p_ref);
   EXPECT_TRUE(a.degenerate);
   // RMS distance from the centroid along the line: sqrt(sum_{k=0..10} (k-5)^2 / 11) = sqrt(10).
   EXPECT_EQ(a.degenerate_reason,
@@ -91,7 +91,7 @@ TEST(Alignment, Se3ReportsAStraightDriveAsDegenerateAndAlignsCentroids) {
 
 TEST(Alignment, Se3ReportsCollinearGroundTruthToo) {
   // Ground truth k = 0..7 on the x axis: RMS spread sqrt(sum (k - 3.5)^2 / 8) = sqrt(5.25).
-  const Alignment a = AlignPositions(StraightDrive().leftCols(8), Cloud());
+  const Alignment a = align_positions(StraightDrive().leftCols(8), Cloud());
   EXPECT_TRUE(a.degenerate);
   EXPECT_EQ(a.degenerate_reason,
             "ground-truth positions are collinear (spread 0.000 m across vs 2.291 m along the "
@@ -101,7 +101,7 @@ TEST(Alignment, Se3ReportsCollinearGroundTruthToo) {
 TEST(Alignment, Se3NeedsThreePoints) {
   Eigen::Matrix3Xd p(3, 2);
   p << 0, 1, 0, 0, 0, 1;
-  const Alignment a = AlignPositions(p, p);
+  const Alignment a = align_positions(p, p);
   EXPECT_TRUE(a.degenerate);
   EXPECT_EQ(a.degenerate_reason, "2 point pair(s); SE(3) alignment needs at least 3 non-collinear");
   EXPECT_TRUE(a.T_world_ref.isApprox(Eigen::Isometry3d::Identity()));
@@ -113,7 +113,7 @@ TEST(Alignment, Se2ObservesYawFromAStraightDrive) {
   const Eigen::Isometry3d T = MakeTransform(1.2, 0.0, 0.0, {3.0, -1.0, 0.5});
   AlignmentOptions options;
   options.mode = AlignmentMode::kSE2;
-  const Alignment a = AlignPositions(Apply(T, p_ref), p_ref, options);
+  const Alignment a = align_positions(Apply(T, p_ref), p_ref, options);
   EXPECT_FALSE(a.degenerate);
   EXPECT_TRUE(a.T_world_ref.isApprox(T, 1e-12));
 }
@@ -123,12 +123,12 @@ TEST(Alignment, Se2ReportsCoincidentPositions) {
   p_ref << 1, 1, 1, 2, 2, 2, 0, 1, 2;  // one x-y position, different heights
   AlignmentOptions options;
   options.mode = AlignmentMode::kSE2;
-  const Alignment a = AlignPositions(Cloud().leftCols(3), p_ref, options);
+  const Alignment a = align_positions(Cloud().leftCols(3), p_ref, options);
   EXPECT_TRUE(a.degenerate);
   EXPECT_EQ(a.degenerate_reason, "estimated x-y positions coincide (spread 0.000 m)");
   Eigen::Matrix3Xd one(3, 1);
   one << 1, 2, 3;
-  const Alignment single = AlignPositions(one, Eigen::Matrix3Xd::Zero(3, 1), options);
+  const Alignment single = align_positions(one, Eigen::Matrix3Xd::Zero(3, 1), options);
   EXPECT_TRUE(single.degenerate);
   EXPECT_EQ(single.degenerate_reason,
             "1 point pair; SE(2) alignment needs at least 2 at distinct x-y positions");
@@ -139,27 +139,27 @@ TEST(Alignment, NoneIsIdentity) {
   AlignmentOptions options;
   options.mode = AlignmentMode::kNone;
   const Eigen::Matrix3Xd p = Cloud();
-  const Alignment a = AlignPositions(Apply(MakeTransform(1, 0, 0, {1, 1, 1}), p), p, options);
+  const Alignment a = align_positions(Apply(MakeTransform(1, 0, 0, {1, 1, 1}), p), p, options);
   EXPECT_FALSE(a.degenerate);
   EXPECT_TRUE(a.T_world_ref.isApprox(Eigen::Isometry3d::Identity(), 0.0));
 }
 
 TEST(Alignment, RejectsInvalidInput) {
-  EXPECT_THROW(AlignPositions(Cloud(), Cloud().leftCols(7)), std::invalid_argument);
-  EXPECT_THROW(AlignPositions(Eigen::Matrix3Xd(3, 0), Eigen::Matrix3Xd(3, 0)),
+  EXPECT_THROW(align_positions(Cloud(), Cloud().leftCols(7)), std::invalid_argument);
+  EXPECT_THROW(align_positions(Eigen::Matrix3Xd(3, 0), Eigen::Matrix3Xd(3, 0)),
                std::invalid_argument);
   Eigen::Matrix3Xd nan = Cloud();
   nan(1, 2) = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(AlignPositions(Cloud(), nan), std::invalid_argument);
+  EXPECT_THROW(align_positions(Cloud(), nan), std::invalid_argument);
 }
 
 TEST(Alignment, ModeNamesRoundTrip) {
   for (const AlignmentMode mode :
        {AlignmentMode::kNone, AlignmentMode::kSE2, AlignmentMode::kSE3}) {
-    EXPECT_EQ(ParseAlignmentMode(ToString(mode)), mode);
+    EXPECT_EQ(parse_alignment_mode(to_string(mode)), mode);
   }
   try {
-    ParseAlignmentMode("sim3");
+    parse_alignment_mode("sim3");
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "unknown alignment 'sim3': expected none, se2 or se3");

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The avm-slam Authors
 //
-// Cross-checks ComputeAte against the independent numpy implementation in
+// Cross-checks compute_ate against the independent numpy implementation in
 // tests/reference/ate_reference.py on the fixtures of tests/data/eval: both read the same TUM
 // files, and every reported number must agree within 1e-9 m.
 #include <gtest/gtest.h>
@@ -73,9 +73,9 @@ std::map<std::string, std::string> RunReference(const Case& c, const std::string
 
 AteResult RunCpp(const Case& c, const std::string& align) {
   AteOptions options;
-  options.alignment.mode = ParseAlignmentMode(align);
-  return ComputeAte(io::ReadTumTrajectory(FixturePath(c, "gt")),
-                    io::ReadTumTrajectory(FixturePath(c, "est")), options);
+  options.alignment.mode = parse_alignment_mode(align);
+  return compute_ate(io::read_tum_trajectory(FixturePath(c, "gt")),
+                    io::read_tum_trajectory(FixturePath(c, "est")), options);
 }
 
 class AteReference : public ::testing::TestWithParam<Case> {};

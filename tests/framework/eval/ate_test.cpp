@@ -60,7 +60,7 @@ NoisyCase MakeNoisyCase() {
 
 TEST(Ate, KnownTransformPlusKnownNoiseGivesTheHandComputedError) {
   const NoisyCase data = MakeNoisyCase();
-  const AteResult r = ComputeAte(data.ground_truth, data.estimate);
+  const AteResult r = compute_ate(data.ground_truth, data.estimate);
   EXPECT_EQ(r.matched, 6u);
   EXPECT_EQ(r.unmatched_ground_truth, 0u);
   EXPECT_EQ(r.unmatched_estimate, 1u);
@@ -86,11 +86,11 @@ TEST(Ate, WithoutAlignmentErrorsAreRawDistances) {
   }
   AteOptions options;
   options.alignment.mode = AlignmentMode::kNone;
-  const AteResult none = ComputeAte(gt, est, options);
+  const AteResult none = compute_ate(gt, est, options);
   EXPECT_DOUBLE_EQ(none.translation_m.rmse, 5.0);
   EXPECT_DOUBLE_EQ(none.translation_m.max, 5.0);
   options.alignment.mode = AlignmentMode::kSE2;
-  EXPECT_NEAR(ComputeAte(gt, est, options).translation_m.rmse, 0.0, 1e-12);
+  EXPECT_NEAR(compute_ate(gt, est, options).translation_m.rmse, 0.0, 1e-12);
 }
 
 TEST(Ate, StraightDriveIsFlaggedDegenerateButStillMeasured) {
@@ -102,7 +102,7 @@ TEST(Ate, StraightDriveIsFlaggedDegenerateButStillMeasured) {
     gt.push_back(At(kMs * 100 * k, Eigen::Vector3d(k, 0, 0)));
     est.push_back(At(kMs * 100 * k, Eigen::Vector3d(k, 0.1, 0)));
   }
-  const AteResult r = ComputeAte(gt, est);
+  const AteResult r = compute_ate(gt, est);
   EXPECT_TRUE(r.alignment.degenerate);
   EXPECT_FALSE(r.alignment.degenerate_reason.empty());
   EXPECT_NEAR(r.translation_m.rmse, 0.0, 1e-12);
@@ -111,8 +111,8 @@ TEST(Ate, StraightDriveIsFlaggedDegenerateButStillMeasured) {
 TEST(Ate, ThrowsWhenNothingIsAssociated) {
   const std::vector<io::StampedPose> gt = {At(0, Eigen::Vector3d::Zero())};
   const std::vector<io::StampedPose> est = {At(kMs * 1000, Eigen::Vector3d::Zero())};
-  EXPECT_THROW(ComputeAte(gt, est), std::invalid_argument);
-  EXPECT_THROW(ComputeAte(MatchedTrajectory{}), std::invalid_argument);
+  EXPECT_THROW(compute_ate(gt, est), std::invalid_argument);
+  EXPECT_THROW(compute_ate(MatchedTrajectory{}), std::invalid_argument);
 }
 
 }  // namespace

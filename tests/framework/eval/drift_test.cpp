@@ -31,12 +31,12 @@ TEST(Drift, EndPointErrorOverPathLengthAfterAnchoringAtTheFirstPose) {
   std::vector<io::StampedPose> est;
   for (int k = 0; k <= 100; ++k) {
     const std::int64_t stamp = kMs * 100 * k;
-    gt.push_back(io::StampedPose::FromIsometry(stamp, Planar(k, 0.0, 0.0)));
+    gt.push_back(io::StampedPose::from_isometry(stamp, Planar(k, 0.0, 0.0)));
     const double yaw = k == 100 ? kPi / 180.0 : 0.0;
     est.push_back(
-        io::StampedPose::FromIsometry(stamp, T_ref_world * Planar(1.02 * k, 0.015 * k, yaw)));
+        io::StampedPose::from_isometry(stamp, T_ref_world * Planar(1.02 * k, 0.015 * k, yaw)));
   }
-  const DriftResult r = ComputeDrift(gt, est);
+  const DriftResult r = compute_drift(gt, est);
   EXPECT_EQ(r.matched, 101u);
   EXPECT_NEAR(r.path_length_m, 100.0, 1e-12);
   EXPECT_NEAR(r.endpoint_translation_error_m, 2.5, 1e-9);
@@ -49,18 +49,18 @@ TEST(Drift, StationaryGroundTruthHasUndefinedDriftButAnEndPointError) {
   std::vector<io::StampedPose> gt;
   std::vector<io::StampedPose> est;
   for (int k = 0; k < 3; ++k) {
-    gt.push_back(io::StampedPose::FromIsometry(k * kMs * 100, Planar(5.0, 5.0, 0.0)));
-    est.push_back(io::StampedPose::FromIsometry(k * kMs * 100, Planar(0.3 * k, 0.4 * k, 0.0)));
+    gt.push_back(io::StampedPose::from_isometry(k * kMs * 100, Planar(5.0, 5.0, 0.0)));
+    est.push_back(io::StampedPose::from_isometry(k * kMs * 100, Planar(0.3 * k, 0.4 * k, 0.0)));
   }
-  const DriftResult r = ComputeDrift(gt, est);
+  const DriftResult r = compute_drift(gt, est);
   EXPECT_EQ(r.path_length_m, 0.0);
   EXPECT_NEAR(r.endpoint_translation_error_m, 1.0, 1e-12);
   EXPECT_TRUE(std::isnan(r.drift_percent));
 }
 
 TEST(Drift, ThrowsOnEmptyInput) {
-  EXPECT_THROW(ComputeDrift({}, {}), std::invalid_argument);
-  EXPECT_THROW(ComputeDrift(MatchedTrajectory{}), std::invalid_argument);
+  EXPECT_THROW(compute_drift({}, {}), std::invalid_argument);
+  EXPECT_THROW(compute_drift(MatchedTrajectory{}), std::invalid_argument);
 }
 
 }  // namespace

@@ -11,7 +11,7 @@ namespace avm::eval {
 namespace {
 
 TEST(ErrorStatistics, OddCount) {
-  const ErrorStatistics s = ComputeErrorStatistics({3.0, 1.0, 4.0, 1.0, 5.0});
+  const ErrorStatistics s = compute_error_statistics({3.0, 1.0, 4.0, 1.0, 5.0});
   EXPECT_EQ(s.count, 5u);
   EXPECT_DOUBLE_EQ(s.rmse, std::sqrt(52.0 / 5.0));  // (9 + 1 + 16 + 1 + 25) / 5
   EXPECT_DOUBLE_EQ(s.mean, 2.8);
@@ -20,13 +20,13 @@ TEST(ErrorStatistics, OddCount) {
 }
 
 TEST(ErrorStatistics, EvenCountMedianIsTheMeanOfTheMiddleTwo) {
-  const ErrorStatistics s = ComputeErrorStatistics({10.0, 2.0, 1.0, 3.0});
+  const ErrorStatistics s = compute_error_statistics({10.0, 2.0, 1.0, 3.0});
   EXPECT_EQ(s.median, 2.5);
   EXPECT_EQ(s.max, 10.0);
 }
 
 TEST(ErrorStatistics, EmptySetIsNaN) {
-  const ErrorStatistics s = ComputeErrorStatistics({});
+  const ErrorStatistics s = compute_error_statistics({});
   EXPECT_EQ(s.count, 0u);
   EXPECT_TRUE(std::isnan(s.rmse));
   EXPECT_TRUE(std::isnan(s.mean));
@@ -35,8 +35,8 @@ TEST(ErrorStatistics, EmptySetIsNaN) {
 }
 
 TEST(ErrorStatistics, RejectsNegativeAndNonFiniteErrors) {
-  EXPECT_THROW(ComputeErrorStatistics({1.0, -0.5}), std::invalid_argument);
-  EXPECT_THROW(ComputeErrorStatistics({std::nan("")}), std::invalid_argument);
+  EXPECT_THROW(compute_error_statistics({1.0, -0.5}), std::invalid_argument);
+  EXPECT_THROW(compute_error_statistics({std::nan("")}), std::invalid_argument);
 }
 
 }  // namespace

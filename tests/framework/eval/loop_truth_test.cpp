@@ -56,7 +56,7 @@ Scenario MakeScenario() {
 
 TEST(LoopTruth, PrecisionAndRecallOnAConstructedList) {
   const Scenario s = MakeScenario();
-  const LoopTruthResult r = EvaluateLoops(s.loops, s.truth, {1, 2, 3, 4});
+  const LoopTruthResult r = evaluate_loops(s.loops, s.truth, {1, 2, 3, 4});
   ASSERT_EQ(r.verdicts.size(), 6u);
   EXPECT_TRUE(r.verdicts[0].is_true);
   EXPECT_TRUE(r.verdicts[1].is_true);
@@ -88,10 +88,10 @@ TEST(LoopTruth, ThresholdsAreInclusiveAndConfigurable) {
   loop.keyframe_id = 1;
   loop.submap_id = 2;
   loop.T_submap_kf = Planar(0.3, 0.0, 0.0);
-  EXPECT_TRUE(EvaluateLoops({loop}, truth, {1}).verdicts[0].is_true);
+  EXPECT_TRUE(evaluate_loops({loop}, truth, {1}).verdicts[0].is_true);
   LoopTruthOptions strict;
   strict.max_translation_error_m = 0.1;
-  EXPECT_FALSE(EvaluateLoops({loop}, truth, {1}, strict).verdicts[0].is_true);
+  EXPECT_FALSE(evaluate_loops({loop}, truth, {1}, strict).verdicts[0].is_true);
 }
 
 TEST(LoopTruth, RollAndPitchAreNotJudged) {
@@ -102,18 +102,18 @@ TEST(LoopTruth, RollAndPitchAreNotJudged) {
   loop.keyframe_id = 1;
   loop.submap_id = 2;
   loop.T_submap_kf.linear() = Eigen::AngleAxisd(5 * kDeg, Eigen::Vector3d::UnitY()).matrix();
-  const LoopTruthResult r = EvaluateLoops({loop}, truth, {1});
+  const LoopTruthResult r = evaluate_loops({loop}, truth, {1});
   EXPECT_TRUE(r.verdicts[0].is_true);
   EXPECT_NEAR(r.verdicts[0].yaw_error_rad, 0.0, 1e-15);
 }
 
 TEST(LoopTruth, ZeroOverZeroIsNaN) {
-  const LoopTruthResult r = EvaluateLoops({}, {}, {});
+  const LoopTruthResult r = evaluate_loops({}, {}, {});
   EXPECT_TRUE(std::isnan(r.precision));
   EXPECT_TRUE(std::isnan(r.recall));
   EXPECT_EQ(r.accepted, 0u);
   // Opportunities but no accepted loop: recall 0, precision undefined.
-  const LoopTruthResult none = EvaluateLoops({}, {}, {1, 2});
+  const LoopTruthResult none = evaluate_loops({}, {}, {1, 2});
   EXPECT_EQ(none.recall, 0.0);
   EXPECT_TRUE(std::isnan(none.precision));
 }
@@ -122,7 +122,7 @@ TEST(LoopTruth, MissingGroundTruthIsAnError) {
   Scenario s = MakeScenario();
   s.truth.T_world_submap.erase(11);
   try {
-    EvaluateLoops(s.loops, s.truth, {1});
+    evaluate_loops(s.loops, s.truth, {1});
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "loop 2: no ground truth for submap 11");

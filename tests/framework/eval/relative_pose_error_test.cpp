@@ -18,7 +18,7 @@ io::StampedPose Planar(std::int64_t stamp_ns, double x, double y, double yaw) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   T.translation() = Eigen::Vector3d(x, y, 0.0);
-  return io::StampedPose::FromIsometry(stamp_ns, T);
+  return io::StampedPose::from_isometry(stamp_ns, T);
 }
 
 // A 10 m x 10 m square driven counter-clockwise from (0, 0) in 1 m steps (41 poses, the last
@@ -48,7 +48,7 @@ TEST(Rpe, SquareWithOnePercentScaleErrorGivesTheHandComputedError) {
   //   max: the chord 10 m of a side, 0.1 m.
   RpeOptions options;
   options.segment_lengths_m = {10.0, 40.0, 100.0};
-  const RpeResult r = ComputeRpe(Square(1.0), Square(1.01), options);
+  const RpeResult r = compute_rpe(Square(1.0), Square(1.01), options);
   EXPECT_EQ(r.matched, 41u);
   EXPECT_DOUBLE_EQ(r.path_length_m, 40.0);
   ASSERT_EQ(r.segments.size(), 3u);
@@ -87,7 +87,7 @@ TEST(Rpe, HeadingDriftGivesTheHandComputedRotationAndTranslationError) {
   }
   RpeOptions options;
   options.segment_lengths_m = {10.0};
-  const RpeSegmentResult s = ComputeRpe(gt, est, options).segments.at(0);
+  const RpeSegmentResult s = compute_rpe(gt, est, options).segments.at(0);
   EXPECT_EQ(s.segment_count, 11u);
   EXPECT_NEAR(s.rotation_rmse_deg, 0.01 * 180.0 / kPi, 1e-9);
   EXPECT_NEAR(s.rotation_max_deg, 0.01 * 180.0 / kPi, 1e-9);
@@ -108,10 +108,10 @@ TEST(Rpe, IsInvariantToARigidTransformOfTheEstimate) {
   std::vector<io::StampedPose> moved;
   moved.reserve(est.size());
   for (const io::StampedPose& pose : est) {
-    moved.push_back(io::StampedPose::FromIsometry(pose.stamp_ns, T_other_ref * pose.T_ref_body()));
+    moved.push_back(io::StampedPose::from_isometry(pose.stamp_ns, T_other_ref * pose.T_ref_body()));
   }
-  const RpeSegmentResult a = ComputeRpe(Square(1.0), est).segments.at(0);
-  const RpeSegmentResult b = ComputeRpe(Square(1.0), moved).segments.at(0);
+  const RpeSegmentResult a = compute_rpe(Square(1.0), est).segments.at(0);
+  const RpeSegmentResult b = compute_rpe(Square(1.0), moved).segments.at(0);
   EXPECT_EQ(a.segment_count, b.segment_count);
   EXPECT_NEAR(a.translation_rmse_m, b.translation_rmse_m, 1e-10);
   EXPECT_NEAR(a.rotation_rmse_deg, b.rotation_rmse_deg, 1e-7);
@@ -120,16 +120,16 @@ TEST(Rpe, IsInvariantToARigidTransformOfTheEstimate) {
 TEST(Rpe, RejectsInvalidSegmentLengths) {
   RpeOptions options;
   options.segment_lengths_m = {10.0, 0.0};
-  EXPECT_THROW(ComputeRpe(Square(1.0), Square(1.0), options), std::invalid_argument);
+  EXPECT_THROW(compute_rpe(Square(1.0), Square(1.0), options), std::invalid_argument);
   options.segment_lengths_m = {std::nan("")};
-  EXPECT_THROW(ComputeRpe(Square(1.0), Square(1.0), options), std::invalid_argument);
+  EXPECT_THROW(compute_rpe(Square(1.0), Square(1.0), options), std::invalid_argument);
 }
 
-TEST(Rpe, CumulativePathLength) {
+TEST(Rpe, cumulative_path_length) {
   std::vector<Eigen::Isometry3d> T(3, Eigen::Isometry3d::Identity());
   T[1].translation() = Eigen::Vector3d(3, 4, 0);
   T[2].translation() = Eigen::Vector3d(3, 4, 2);
-  EXPECT_EQ(CumulativePathLength(T), (std::vector<double>{0.0, 5.0, 7.0}));
+  EXPECT_EQ(cumulative_path_length(T), (std::vector<double>{0.0, 5.0, 7.0}));
 }
 
 }  // namespace

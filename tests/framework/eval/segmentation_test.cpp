@@ -26,21 +26,21 @@ namespace {
 //   pixel accuracy: (50 + 10 + 8) / 93 = 68/93
 ConfusionMatrix HandFilled() {
   ConfusionMatrix m;
-  m.Add(0, 0, 50);
-  m.Add(0, 1, 5);
-  m.Add(0, 5, 1);
-  m.Add(1, 0, 5);
-  m.Add(1, 1, 10);
-  m.Add(1, 2, 5);
-  m.Add(1, 255, 3);
-  m.Add(2, 1, 2);
-  m.Add(2, 2, 8);
-  m.Add(3, 0, 4);
+  m.add(0, 0, 50);
+  m.add(0, 1, 5);
+  m.add(0, 5, 1);
+  m.add(1, 0, 5);
+  m.add(1, 1, 10);
+  m.add(1, 2, 5);
+  m.add(1, 255, 3);
+  m.add(2, 1, 2);
+  m.add(2, 2, 8);
+  m.add(3, 0, 4);
   return m;
 }
 
 TEST(Segmentation, IouOnAHandFilledConfusionMatrix) {
-  const SegmentationMetrics s = ComputeSegmentationMetrics(HandFilled());
+  const SegmentationMetrics s = compute_segmentation_metrics(HandFilled());
   ASSERT_EQ(s.iou.size(), 6u);
   EXPECT_DOUBLE_EQ(s.iou[0], 10.0 / 13.0);
   EXPECT_DOUBLE_EQ(s.iou[1], 1.0 / 3.0);
@@ -64,8 +64,8 @@ TEST(Segmentation, AccumulatesLabelImagesHonouringStrideAndIgnore) {
   const std::vector<std::uint8_t> truth = {0, 1, 1, 255, 77, 77, 2, 2, 0, 0, 77, 77};
   const std::vector<std::uint8_t> prediction = {0, 1, 2, 3, 88, 88, 2, 255, 9, 0, 88, 88};
   ConfusionMatrix m;
-  m.Accumulate({truth.data(), 4, 2, 6}, {prediction.data(), 4, 2, 6});
-  m.Accumulate({truth.data(), 4, 2, 6}, {prediction.data(), 4, 2, 6});  // a second frame
+  m.accumulate({truth.data(), 4, 2, 6}, {prediction.data(), 4, 2, 6});
+  m.accumulate({truth.data(), 4, 2, 6}, {prediction.data(), 4, 2, 6});  // a second frame
   EXPECT_EQ(m.ignored_pixels(), 2u);
   EXPECT_EQ(m.total_pixels(), 14u);
   EXPECT_EQ(m.count(0, 0), 4u);
@@ -75,7 +75,7 @@ TEST(Segmentation, AccumulatesLabelImagesHonouringStrideAndIgnore) {
   EXPECT_EQ(m.invalid_predictions(2), 2u);  // predicted 255
   EXPECT_EQ(m.invalid_predictions(0), 2u);  // predicted 9 (outside 0..5)
   EXPECT_EQ(m.count(0, 3), 0u);             // truth 255 under prediction 3: ignored
-  const SegmentationMetrics s = ComputeSegmentationMetrics(m);
+  const SegmentationMetrics s = compute_segmentation_metrics(m);
   // Class 2: TP 2, FP 2 (truth 1), FN 2 (invalid): 2 / 6.
   EXPECT_DOUBLE_EQ(s.iou[2], 1.0 / 3.0);
   EXPECT_DOUBLE_EQ(s.iou[1], 0.5);        // TP 2, FN 2 (predicted 2)
@@ -89,7 +89,7 @@ TEST(Segmentation, RejectsTruthOutsideTheClassRangeAndAddsNothing) {
   const std::vector<std::uint8_t> prediction = {0, 1, 2, 0};
   ConfusionMatrix m;
   try {
-    m.Accumulate({truth.data(), 2, 2, 2}, {prediction.data(), 2, 2, 2});
+    m.accumulate({truth.data(), 2, 2, 2}, {prediction.data(), 2, 2, 2});
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(),
@@ -101,16 +101,16 @@ TEST(Segmentation, RejectsTruthOutsideTheClassRangeAndAddsNothing) {
 TEST(Segmentation, RejectsMalformedViews) {
   const std::vector<std::uint8_t> a(6, 0);
   ConfusionMatrix m;
-  EXPECT_THROW(m.Accumulate({a.data(), 3, 2, 3}, {a.data(), 2, 3, 2}), std::invalid_argument);
-  EXPECT_THROW(m.Accumulate({a.data(), 3, 2, 2}, {a.data(), 3, 2, 3}), std::invalid_argument);
-  EXPECT_THROW(m.Accumulate({nullptr, 3, 2, 3}, {a.data(), 3, 2, 3}), std::invalid_argument);
+  EXPECT_THROW(m.accumulate({a.data(), 3, 2, 3}, {a.data(), 2, 3, 2}), std::invalid_argument);
+  EXPECT_THROW(m.accumulate({a.data(), 3, 2, 2}, {a.data(), 3, 2, 3}), std::invalid_argument);
+  EXPECT_THROW(m.accumulate({nullptr, 3, 2, 3}, {a.data(), 3, 2, 3}), std::invalid_argument);
   EXPECT_THROW(ConfusionMatrix(SegmentationOptions{1, 255}), std::invalid_argument);
   EXPECT_THROW(ConfusionMatrix(SegmentationOptions{6, 3}), std::invalid_argument);
-  EXPECT_THROW(m.Add(6, 0), std::invalid_argument);
+  EXPECT_THROW(m.add(6, 0), std::invalid_argument);
 }
 
 TEST(Segmentation, EmptyEvaluationIsNaN) {
-  const SegmentationMetrics s = ComputeSegmentationMetrics(ConfusionMatrix());
+  const SegmentationMetrics s = compute_segmentation_metrics(ConfusionMatrix());
   EXPECT_TRUE(std::isnan(s.mean_marking_iou));
   EXPECT_TRUE(std::isnan(s.background_iou));
   EXPECT_TRUE(std::isnan(s.pixel_accuracy));
@@ -121,9 +121,9 @@ TEST(Segmentation, ClassCountIsConfigurable) {
   SegmentationOptions options;
   options.num_classes = 3;
   ConfusionMatrix m(options);
-  m.Add(2, 2, 4);
-  m.Add(2, 4, 4);  // 4 is outside 0..2: invalid
-  const SegmentationMetrics s = ComputeSegmentationMetrics(m);
+  m.add(2, 2, 4);
+  m.add(2, 4, 4);  // 4 is outside 0..2: invalid
+  const SegmentationMetrics s = compute_segmentation_metrics(m);
   ASSERT_EQ(s.iou.size(), 3u);
   EXPECT_DOUBLE_EQ(s.iou[2], 0.5);
   EXPECT_DOUBLE_EQ(s.mean_marking_iou, 0.5);  // class 1 absent, not averaged

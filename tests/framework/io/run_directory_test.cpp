@@ -29,7 +29,8 @@ TEST(RunDirectory, WritesFilesInFoldersWithDeterministicJson) {
   const RunDirectory run = RunDirectory::create(fresh("run_a") / "nested");
   run.write_json(kRunManifestFile, {{"seed", 7}, {"avm_slam", "0.1.0"}});
   run.write_text("truth/readme.txt", "ground truth\n");
-  EXPECT_EQ(read(run.path() / kRunManifestFile), "{\n  \"avm_slam\": \"0.1.0\",\n  \"seed\": 7\n}\n");
+  EXPECT_EQ(read(run.path() / kRunManifestFile),
+            "{\n  \"avm_slam\": \"0.1.0\",\n  \"seed\": 7\n}\n");
   EXPECT_EQ(read(run.path() / "truth/readme.txt"), "ground truth\n");
   EXPECT_FALSE(fs::exists(run.path() / "truth/readme.txt.partial"));
 }

@@ -18,7 +18,7 @@ namespace {
 
 std::vector<StampedPose> Parse(const std::string& text, const TumReadOptions& options = {}) {
   std::istringstream in(text);
-  return ParseTumTrajectory(in, "traj.txt", options);
+  return parse_tum_trajectory(in, "traj.txt", options);
 }
 
 // The message of the TumFormatError that parsing `text` throws ("" when none is thrown).
@@ -62,39 +62,39 @@ std::vector<StampedPose> SamplePoses() {
                   Eigen::AngleAxisd(a / 7.0, Eigen::Vector3d(1.0, 2.0, 3.0).normalized()))
                      .toRotationMatrix();
     T.translation() = Eigen::Vector3d(a * 1e5, -a / 3.0, 1e-300 * a);
-    poses.push_back(StampedPose::FromIsometry(stamps[k], T));
+    poses.push_back(StampedPose::from_isometry(stamps[k], T));
   }
   poses[2].p_ref_body.z() = -0.0;  // the sign of zero survives too
   return poses;
 }
 
 TEST(TumTrajectory, FormatsStampsByIntegerArithmetic) {
-  EXPECT_EQ(FormatTumStamp(1700000000123456789), "1700000000.123456789");
-  EXPECT_EQ(FormatTumStamp(0), "0.000000000");
-  EXPECT_EQ(FormatTumStamp(5), "0.000000005");
-  EXPECT_EQ(FormatTumStamp(-1), "-0.000000001");
-  EXPECT_EQ(FormatTumStamp(-1500000000), "-1.500000000");
-  EXPECT_EQ(FormatTumStamp(std::numeric_limits<std::int64_t>::max()), "9223372036.854775807");
-  EXPECT_EQ(FormatTumStamp(std::numeric_limits<std::int64_t>::min()), "-9223372036.854775808");
+  EXPECT_EQ(format_tum_stamp(1700000000123456789), "1700000000.123456789");
+  EXPECT_EQ(format_tum_stamp(0), "0.000000000");
+  EXPECT_EQ(format_tum_stamp(5), "0.000000005");
+  EXPECT_EQ(format_tum_stamp(-1), "-0.000000001");
+  EXPECT_EQ(format_tum_stamp(-1500000000), "-1.500000000");
+  EXPECT_EQ(format_tum_stamp(std::numeric_limits<std::int64_t>::max()), "9223372036.854775807");
+  EXPECT_EQ(format_tum_stamp(std::numeric_limits<std::int64_t>::min()), "-9223372036.854775808");
 }
 
 TEST(TumTrajectory, ParsesStampsIntoExactNanoseconds) {
   // 1700000000.123456789 is not representable as a double (spacing 2.4e-7 s there).
-  EXPECT_EQ(ParseTumStamp("1700000000.123456789"), 1700000000123456789);
-  EXPECT_EQ(ParseTumStamp("1.5"), 1500000000);
-  EXPECT_EQ(ParseTumStamp("2"), 2000000000);
-  EXPECT_EQ(ParseTumStamp("2."), 2000000000);
-  EXPECT_EQ(ParseTumStamp("0.000001"), 1000);
-  EXPECT_EQ(ParseTumStamp("-0.000000001"), -1);
-  EXPECT_EQ(ParseTumStamp("-1.5"), -1500000000);
-  EXPECT_EQ(ParseTumStamp("9223372036.854775807"), std::numeric_limits<std::int64_t>::max());
-  EXPECT_EQ(ParseTumStamp("-9223372036.854775808"), std::numeric_limits<std::int64_t>::min());
+  EXPECT_EQ(parse_tum_stamp("1700000000.123456789"), 1700000000123456789);
+  EXPECT_EQ(parse_tum_stamp("1.5"), 1500000000);
+  EXPECT_EQ(parse_tum_stamp("2"), 2000000000);
+  EXPECT_EQ(parse_tum_stamp("2."), 2000000000);
+  EXPECT_EQ(parse_tum_stamp("0.000001"), 1000);
+  EXPECT_EQ(parse_tum_stamp("-0.000000001"), -1);
+  EXPECT_EQ(parse_tum_stamp("-1.5"), -1500000000);
+  EXPECT_EQ(parse_tum_stamp("9223372036.854775807"), std::numeric_limits<std::int64_t>::max());
+  EXPECT_EQ(parse_tum_stamp("-9223372036.854775808"), std::numeric_limits<std::int64_t>::min());
 }
 
 TEST(TumTrajectory, RejectsMalformedStamps) {
   const auto message = [](const std::string& text) -> std::string {
     try {
-      ParseTumStamp(text);
+      parse_tum_stamp(text);
     } catch (const std::invalid_argument& e) {
       return e.what();
     }
@@ -117,7 +117,7 @@ TEST(TumTrajectory, RejectsMalformedStamps) {
 TEST(TumTrajectory, WriteReadIsBitExactAndRewriteIsByteExact) {
   const std::vector<StampedPose> poses = SamplePoses();
   std::ostringstream first;
-  WriteTumTrajectory(first, poses, {"stamp tx ty tz qx qy qz qw"});
+  write_tum_trajectory(first, poses, {"stamp tx ty tz qx qy qz qw"});
   const std::vector<StampedPose> read = Parse(first.str());
   ASSERT_EQ(read.size(), poses.size());
   for (std::size_t k = 0; k < poses.size(); ++k) {
@@ -125,7 +125,7 @@ TEST(TumTrajectory, WriteReadIsBitExactAndRewriteIsByteExact) {
     ExpectBitEqual(poses[k], read[k]);
   }
   std::ostringstream second;
-  WriteTumTrajectory(second, read, {"stamp tx ty tz qx qy qz qw"});
+  write_tum_trajectory(second, read, {"stamp tx ty tz qx qy qz qw"});
   EXPECT_EQ(first.str(), second.str());
 }
 
@@ -134,18 +134,18 @@ TEST(TumTrajectory, WritesTheDocumentedLineFormat) {
   pose.stamp_ns = 1700000000123456789;
   pose.p_ref_body = Eigen::Vector3d(0.1, -2.5, 0.0);
   pose.q_ref_body = Eigen::Quaterniond(0.5, 0.5, -0.5, 0.5);  // (w, x, y, z)
-  EXPECT_EQ(FormatTumLine(pose), "1700000000.123456789 0.1 -2.5 0 0.5 -0.5 0.5 0.5\n");
+  EXPECT_EQ(format_tum_line(pose), "1700000000.123456789 0.1 -2.5 0 0.5 -0.5 0.5 0.5\n");
 }
 
 TEST(TumTrajectory, FileRoundTripIsByteExact) {
   const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "tum_io_test";
   std::filesystem::create_directories(dir);
   const std::vector<StampedPose> poses = SamplePoses();
-  WriteTumTrajectory(dir / "a.txt", poses);
-  const std::vector<StampedPose> read = ReadTumTrajectory(dir / "a.txt");
+  write_tum_trajectory(dir / "a.txt", poses);
+  const std::vector<StampedPose> read = read_tum_trajectory(dir / "a.txt");
   ASSERT_EQ(read.size(), poses.size());
   EXPECT_EQ(read[4].stamp_ns, 1700000000123456789);
-  WriteTumTrajectory(dir / "b.txt", read);
+  write_tum_trajectory(dir / "b.txt", read);
   const auto slurp = [](const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
@@ -218,14 +218,14 @@ TEST(TumTrajectory, ReadErrorsNameThePath) {
   const std::filesystem::path bad = dir / "bad.txt";
   std::ofstream(bad) << "1 0 0 0 0 0 0 1\n2 0 0 0\n";
   try {
-    ReadTumTrajectory(bad);
+    read_tum_trajectory(bad);
     FAIL() << "no exception";
   } catch (const TumFormatError& e) {
     EXPECT_EQ(std::string(e.what()),
               bad.string() + ":2: expected 8 columns (stamp tx ty tz qx qy qz qw), found 4");
   }
   try {
-    ReadTumTrajectory(dir / "missing.txt");
+    read_tum_trajectory(dir / "missing.txt");
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()), "cannot open trajectory file '" +
@@ -240,7 +240,7 @@ TEST(TumTrajectory, WriterRejectsWhatTheReaderWouldReject) {
   poses[1].stamp_ns = 10;
   std::ostringstream out;
   try {
-    WriteTumTrajectory(out, poses);
+    write_tum_trajectory(out, poses);
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_EQ(std::string(e.what()),
@@ -248,10 +248,10 @@ TEST(TumTrajectory, WriterRejectsWhatTheReaderWouldReject) {
   }
   poses[1].stamp_ns = 11;
   poses[1].p_ref_body.x() = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(WriteTumTrajectory(out, poses), std::invalid_argument);
+  EXPECT_THROW(write_tum_trajectory(out, poses), std::invalid_argument);
   poses[1].p_ref_body.x() = 0.0;
   poses[1].q_ref_body.coeffs() *= 2.0;
-  EXPECT_THROW(WriteTumTrajectory(out, poses), std::invalid_argument);
+  EXPECT_THROW(write_tum_trajectory(out, poses), std::invalid_argument);
   EXPECT_TRUE(out.str().empty());  // nothing written before validation passed
 }
 
