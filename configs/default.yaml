@@ -1,0 +1,82 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The avm-slam Authors
+#
+# The demo run: the simulated garage (DESIGN.md §4). Built into avm-slam as
+# <built-in>/configs/default.yaml, so `avm-slam run` works from any folder. Every key is
+# documented in docs/configuration.md; keys left out take their defaults (see
+# `avm-slam run --print-config`). Relative paths resolve against this file's folder, except
+# output.run_dir (the working folder).
+#
+# A plugin slot is {plugin: <name>, params: {...}}; plugin "" switches the stage off. Slots of
+# stages not built yet are empty here; the issue that builds a stage fills its slot.
+config_version: 1          # schema version of this file; this build reads 1
+seed: 1                    # all randomness is keyed by (seed, stream, frame, index)
+plugin_dirs: []            # plugin folders searched after --plugin-dir, before AVM_PLUGIN_PATH
+
+rig:
+  file: rigs/sim_garage.yaml   # the vehicle's cameras, IMU, wheels and BEV geometry
+  overrides: {}                # single rig keys for this run, e.g. cameras.front.params.fx: 401.0
+
+source:                    # where sensor data comes from
+  plugin: ""               # garage_sim (the garage simulator) once built
+  params: {}
+
+init:
+  timeout_s: 5.0           # [s] data time after the first image for every required sensor
+
+runtime:
+  mode: offline            # offline (as fast as possible, data time) | realtime (paced)
+  strict: false            # true: a dropped or out-of-order message fails the run
+  reorder_window_s: 0.1    # [s] how long messages wait to be put in time order
+  realtime_rate: 1.0       # realtime mode: playback speed (2.0 = twice real time)
+
+fusion:                    # odometry from IMU, wheels or both (the fusion-mode plugin)
+  plugin: ""               # imu_wheel once built
+  params: {}
+
+frontend:
+  stitcher:                # fisheye images -> BEV (paper Eq. 1)
+    plugin: ""
+    params: {}
+  flare_remover:           # removes light flare from the BEV
+    plugin: ""
+    params: {}
+  segmenter:               # BEV -> class labels
+    plugin: ""
+    params: {}
+  matcher:                 # frame-to-submap registration of semantic points
+    plugin: ""
+    params: {}
+  keyframe:                # a new keyframe when any trigger fires
+    min_distance_m: 0.5    # [m] travel since the last keyframe
+    min_rotation_deg: 10.0 # [deg] turning since the last keyframe
+    max_interval_s: 2.0    # [s] data time since the last keyframe; 0 = off
+  extraction:              # semantic points from the labelled BEV (paper Eq. 3, 4)
+    pixel_stride: 2        # [px] every n-th BEV pixel in u and v
+    max_points: 20000      # per frame; thinned evenly beyond it
+
+backend:
+  loop_detector:           # loop closure between submaps: ordinary | spq
+    plugin: ""
+    params: {}
+  submap:
+    keyframes_per_submap: 20   # keyframes inserted into one submap
+    next_submap_at: 0.5        # the next submap starts at this fraction (paper: 50 %)
+  pose_graph:
+    mode: se2              # se2 (x, y, yaw; DESIGN §5) | se3
+    max_iterations: 50     # solver iterations per global optimization
+
+output:
+  run_dir: runs/latest     # relative to the working folder
+  save_label_images_every: 50   # every n-th keyframe's label image; 0 = none
+  dds:
+    enabled: false         # publish pose, odometry, tf, status and map over Cyclone DDS
+    domain_id: 0
+
+classes:                   # semantic classes (DESIGN §5); id 255 is reserved for "ignore"
+  - {id: 0, name: background, spq_weight: 0.0}
+  - {id: 1, name: lane_line, spq_weight: 1.0}
+  - {id: 2, name: parking_slot_line, spq_weight: 1.0}
+  - {id: 3, name: zebra_crossing, spq_weight: 1.0}
+  - {id: 4, name: arrow, spq_weight: 1.0}
+  - {id: 5, name: other_paint, spq_weight: 1.0}

@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The avm-slam Authors
+#include "framework/config/config.h"
+
+#include "framework/config/param_conversion.h"
+
+namespace avm::config {
+
+std::vector<SemanticClass> default_classes() {
+  return {{0, "background", 0.0},     {1, "lane_line", 1.0}, {2, "parking_slot_line", 1.0},
+          {3, "zebra_crossing", 1.0}, {4, "arrow", 1.0},     {5, "other_paint", 1.0}};
+}
+
+const char* run_mode_name(RunMode mode) {
+  return mode == RunMode::kRealtime ? "realtime" : "offline";
+}
+
+const char* pose_graph_mode_name(PoseGraphMode mode) {
+  return mode == PoseGraphMode::kSe3 ? "se3" : "se2";
+}
+
+bool operator==(const PluginSlot& a, const PluginSlot& b) {
+  return a.plugin == b.plugin && same_params(a.params, b.params);
+}
+
+bool operator==(const RigSelection& a, const RigSelection& b) {
+  if (a.file != b.file || a.overrides.size() != b.overrides.size()) {
+    return false;
+  }
+  for (size_t i = 0; i < a.overrides.size(); ++i) {
+    if (a.overrides[i].path != b.overrides[i].path ||
+        !same_content(a.overrides[i].value, b.overrides[i].value)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool operator==(const InitOptions& a, const InitOptions& b) { return a.timeout_s == b.timeout_s; }
+
+bool operator==(const RuntimeOptions& a, const RuntimeOptions& b) {
+  return a.mode == b.mode && a.strict == b.strict &&
+         a.reorder_window_s == b.reorder_window_s && a.realtime_rate == b.realtime_rate;
+}
+
+bool operator==(const KeyframeOptions& a, const KeyframeOptions& b) {
+  return a.min_distance_m == b.min_distance_m && a.min_rotation_deg == b.min_rotation_deg &&
+         a.max_interval_s == b.max_interval_s;
+}
+
+bool operator==(const ExtractionOptions& a, const ExtractionOptions& b) {
+  return a.pixel_stride == b.pixel_stride && a.max_points == b.max_points;
+}
+
+bool operator==(const FrontendOptions& a, const FrontendOptions& b) {
+  return a.stitcher == b.stitcher && a.flare_remover == b.flare_remover &&
+         a.segmenter == b.segmenter && a.matcher == b.matcher && a.keyframe == b.keyframe &&
+         a.extraction == b.extraction;
+}
+
+bool operator==(const SubmapOptions& a, const SubmapOptions& b) {
+  return a.keyframes_per_submap == b.keyframes_per_submap && a.next_submap_at == b.next_submap_at;
+}
+
+bool operator==(const PoseGraphOptions& a, const PoseGraphOptions& b) {
+  return a.mode == b.mode && a.max_iterations == b.max_iterations;
+}
+
+bool operator==(const BackendOptions& a, const BackendOptions& b) {
+  return a.loop_detector == b.loop_detector && a.submap == b.submap && a.pose_graph == b.pose_graph;
+}
+
+bool operator==(const DdsOptions& a, const DdsOptions& b) {
+  return a.enabled == b.enabled && a.domain_id == b.domain_id;
+}
+
+bool operator==(const OutputOptions& a, const OutputOptions& b) {
+  return a.run_dir == b.run_dir && a.save_label_images_every == b.save_label_images_every &&
+         a.dds == b.dds;
+}
+
+bool operator==(const SemanticClass& a, const SemanticClass& b) {
+  return a.id == b.id && a.name == b.name && a.spq_weight == b.spq_weight;
+}
+
+bool operator==(const Config& a, const Config& b) {
+  return a.config_version == b.config_version && a.seed == b.seed &&
+         a.plugin_dirs == b.plugin_dirs && a.rig == b.rig && a.source == b.source &&
+         a.init == b.init && a.runtime == b.runtime && a.fusion == b.fusion &&
+         a.frontend == b.frontend && a.backend == b.backend && a.output == b.output &&
+         a.classes == b.classes;
+}
+
+}  // namespace avm::config

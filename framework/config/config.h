@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The avm-slam Authors
+//
+// The run configuration as plain data (DESIGN.md §4), one options struct per module. Filled
+// by load_config (config_loader.h) from one YAML file; the defaults below are the defaults of
+// the file's keys (config_schema.cpp declares the keys from them) and are documented with
+// every key in docs/configuration.md. Units are SI and in the names ([s], [m], [deg]).
+#ifndef AVM_FRAMEWORK_CONFIG_CONFIG_H_
+#define AVM_FRAMEWORK_CONFIG_CONFIG_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "avm/sdk/params.h"
+#include "framework/config/override.h"
+#include "framework/config/problem.h"
+
+namespace avm::config {
+
+inline constexpr int kConfigVersion = 1;
+
+// A stage implemented by a plugin: `{plugin: <name>, params: {...}}` in the file.
+struct PluginSlot {
+  std::string plugin;    // "" = the stage is off
+  sdk::ParamSet params;  // typed by the plugin's declared parameters, defaults filled in
+  Location location;     // where the slot is in the file, for later messages
+
+  bool enabled() const { return !plugin.empty(); }
+};
+
+// Which rig the run uses and single keys changed in it (rig/rig_loader.h applies them).
+struct RigSelection {
+  std::string file;                 // resolved; "" = the source provides the rig
+  std::vector<Override> overrides;  // rig key path → value, in the order given
+};
+
+struct InitOptions {
+  // Data time after the first image within which every sensor the fusion mode requires must
+  // have delivered, else the run fails naming the silent ones [s].
+  double timeout_s = 5.0;
+};
+
+enum class RunMode { kOffline, kRealtime };
+
+struct RuntimeOptions {
+  RunMode mode = RunMode::kOffline;  // offline: as fast as possible, data time; realtime: paced
+  bool strict = false;               // a dropped or out-of-order message fails the run
+  double reorder_window_s = 0.1;     // how long messages wait to be put in time order [s]
+  double realtime_rate = 1.0;        // realtime: playback speed (2.0 = twice real time)
+};
+
+struct KeyframeOptions {
+  double min_distance_m = 0.5;     // a keyframe after this much travel [m]
+  double min_rotation_deg = 10.0;  // ... or this much turning [deg]
+  double max_interval_s = 2.0;     // ... or this much data time [s]; 0 = no time trigger
+};
+
+struct ExtractionOptions {
+  int pixel_stride = 2;    // semantic points from every n-th BEV pixel in u and v
+  int max_points = 20000;  // per frame, thinned evenly beyond this
+};
+
+struct FrontendOptions {
+  PluginSlot stitcher;       // fisheye images → BEV (family stitcher)
+  PluginSlot flare_remover;  // BEV de-flaring (family flare_remover)
+  PluginSlot segmenter;      // BEV → class labels (family segmenter)
+  PluginSlot matcher;        // frame-to-submap registration (family matcher)
+  KeyframeOptions keyframe;
+  ExtractionOptions extraction;
+};
+
+struct SubmapOptions {
+  int keyframes_per_submap = 20;  // keyframes inserted into one submap
+  // The next submap starts when the current one holds this fraction of its keyframes
+  // (the paper's 50 % overlap).
+  double next_submap_at = 0.5;
+};
+
+enum class PoseGraphMode { kSe2, kSe3 };
+
+struct PoseGraphOptions {
+  PoseGraphMode mode = PoseGraphMode::kSe2;  // se2: x, y, yaw (DESIGN §5); se3 for ramps
+  int max_iterations = 50;                   // Ceres iterations per global optimization
+};
+
+struct BackendOptions {
+  PluginSlot loop_detector;  // family loop_detector (ordinary or spq)
+  SubmapOptions submap;
+  PoseGraphOptions pose_graph;
+};
+
+struct DdsOptions {
+  bool enabled = false;  // publish pose, odometry, tf, status, map
+  int domain_id = 0;
+};
+
+struct OutputOptions {
+  std::string run_dir = "runs/latest";  // relative to the working folder; resolved when loaded
+  int save_label_images_every = 50;     // every n-th keyframe's label image; 0 = none
+  DdsOptions dds;
+};
+
+// A semantic class (DESIGN §5); id 255 is reserved for "ignore".
+struct SemanticClass {
+  int id = 0;
+  std::string name;
+  double spq_weight = 1.0;  // weight in the SPQ loop detector's scoring
+};
+
+// DESIGN §5: 0 background, 1 lane line, 2 parking-slot line, 3 zebra crossing, 4 arrow,
+// 5 other paint.
+std::vector<SemanticClass> default_classes();
+
+struct Config {
+  int config_version = kConfigVersion;
+  int64_t seed = 1;                      // all randomness is keyed by it
+  std::vector<std::string> plugin_dirs;  // resolved; searched before AVM_PLUGIN_PATH
+  RigSelection rig;
+  PluginSlot source;
+  InitOptions init;
+  RuntimeOptions runtime;
+  PluginSlot fusion;
+  FrontendOptions frontend;
+  BackendOptions backend;
+  OutputOptions output;
+  std::vector<SemanticClass> classes = default_classes();
+};
+
+const char* run_mode_name(RunMode mode);
+const char* pose_graph_mode_name(PoseGraphMode mode);
+
+// Equal content; the locations of slots and overrides are not compared.
+bool operator==(const PluginSlot& a, const PluginSlot& b);
+bool operator==(const RigSelection& a, const RigSelection& b);
+bool operator==(const InitOptions& a, const InitOptions& b);
+bool operator==(const RuntimeOptions& a, const RuntimeOptions& b);
+bool operator==(const KeyframeOptions& a, const KeyframeOptions& b);
+bool operator==(const ExtractionOptions& a, const ExtractionOptions& b);
+bool operator==(const FrontendOptions& a, const FrontendOptions& b);
+bool operator==(const SubmapOptions& a, const SubmapOptions& b);
+bool operator==(const PoseGraphOptions& a, const PoseGraphOptions& b);
+bool operator==(const BackendOptions& a, const BackendOptions& b);
+bool operator==(const DdsOptions& a, const DdsOptions& b);
+bool operator==(const OutputOptions& a, const OutputOptions& b);
+bool operator==(const SemanticClass& a, const SemanticClass& b);
+bool operator==(const Config& a, const Config& b);
+
+}  // namespace avm::config
+
+#endif  // AVM_FRAMEWORK_CONFIG_CONFIG_H_

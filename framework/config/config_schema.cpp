@@ -1,0 +1,162 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The avm-slam Authors
+#include "framework/config/config_schema.h"
+
+#include <string>
+
+#include "framework/config/config.h"
+#include "framework/config/scalar_syntax.h"
+
+namespace avm::config {
+namespace {
+
+using sdk::ParamSpec;
+
+std::string classes_yaml(const std::vector<SemanticClass>& classes) {
+  std::string text = "[";
+  for (size_t i = 0; i < classes.size(); ++i) {
+    text += std::string(i ? ", " : "") + "{id: " + std::to_string(classes[i].id) +
+            ", name: " + format_yaml_string(classes[i].name, true) +
+            ", spq_weight: " + format_yaml_double(classes[i].spq_weight) + "}";
+  }
+  return text + "]";
+}
+
+Field build() {
+  const Config d;
+  const RuntimeOptions& rt = d.runtime;
+  const KeyframeOptions& kf = d.frontend.keyframe;
+  const ExtractionOptions& ex = d.frontend.extraction;
+  const SubmapOptions& sm = d.backend.submap;
+  const PoseGraphOptions& pg = d.backend.pose_graph;
+  const OutputOptions& out = d.output;
+  const SemanticClass default_class;
+
+  Field run_dir = value_field(ParamSpec::Path(
+      "run_dir", out.run_dir, "the run directory (relative to the working folder)"));
+  run_dir.path_base = PathBase::kWorkingDirectory;
+
+  return section_field(
+      "", "a run configuration",
+      {
+          value_field(ParamSpec::Int("config_version", kConfigVersion, "",
+                                     "version of this file's schema; this build reads 1")
+                          .range(kConfigVersion, kConfigVersion),
+                      Presence::kRequired),
+          value_field(ParamSpec::Int("seed", d.seed, "",
+                                     "all randomness is keyed by (seed, stream, frame, index)")
+                          .range(0, 9007199254740992.0)),
+          path_list_field("plugin_dirs",
+                          "plugin folders searched after --plugin-dir, before AVM_PLUGIN_PATH",
+                          PathBase::kFile),
+          section_field(
+              "rig", "the vehicle's sensors and BEV geometry",
+              {value_field(ParamSpec::Path("file", d.rig.file,
+                                           "the rig file; \"\" = the rig the source provides")),
+               free_map_field("overrides",
+                              "single rig keys changed for this run, e.g. "
+                              "cameras.front.params.fx: 401.0")}),
+          plugin_slot_field("source", AVM_FAMILY_SOURCE,
+                            "where sensor data comes from (simulator, dataset reader)"),
+          section_field("init", "start-up",
+                        {value_field(ParamSpec::Double("timeout_s", d.init.timeout_s, "s",
+                                                       "data time after the first image within "
+                                                       "which every required sensor must speak")
+                                         .range(0.1, 3600.0))}),
+          section_field(
+              "runtime", "scheduling",
+              {value_field(ParamSpec::Enum("mode", run_mode_name(rt.mode), {"offline", "realtime"},
+                                           "offline: as fast as possible in data time; "
+                                           "realtime: paced by the steady clock")),
+               value_field(ParamSpec::Bool("strict", rt.strict,
+                                           "a dropped or out-of-order message fails the run "
+                                           "instead of a warning")),
+               value_field(ParamSpec::Double("reorder_window_s", rt.reorder_window_s, "s",
+                                             "how long messages wait to be put in time order")
+                               .range(0.0, 10.0)),
+               value_field(ParamSpec::Double("realtime_rate", rt.realtime_rate, "",
+                                             "realtime mode: playback speed (2 = twice real "
+                                             "time)")
+                               .range(0.01, 100.0))}),
+          plugin_slot_field("fusion", AVM_FAMILY_FUSION_MODE,
+                            "the sensors that drive odometry (IMU, wheels or both)"),
+          section_field(
+              "frontend", "VIWFusion front-end",
+              {plugin_slot_field("stitcher", AVM_FAMILY_STITCHER, "fisheye images to the BEV"),
+               plugin_slot_field("flare_remover", AVM_FAMILY_FLARE_REMOVER,
+                                 "removes light flare from the BEV"),
+               plugin_slot_field("segmenter", AVM_FAMILY_SEGMENTER, "BEV to class labels"),
+               plugin_slot_field("matcher", AVM_FAMILY_MATCHER,
+                                 "frame-to-submap registration of semantic points"),
+               section_field(
+                   "keyframe", "keyframe filter: a new keyframe when any trigger fires",
+                   {value_field(ParamSpec::Double("min_distance_m", kf.min_distance_m, "m",
+                                                  "travel since the last keyframe")
+                                    .range(0.0, 100.0)),
+                    value_field(ParamSpec::Double("min_rotation_deg", kf.min_rotation_deg, "deg",
+                                                  "turning since the last keyframe")
+                                    .range(0.0, 180.0)),
+                    value_field(ParamSpec::Double("max_interval_s", kf.max_interval_s, "s",
+                                                  "data time since the last keyframe; 0 = off")
+                                    .range(0.0, 3600.0))}),
+               section_field("extraction", "semantic points from the labelled BEV (paper Eq. 3, 4)",
+                             {value_field(ParamSpec::Int("pixel_stride", ex.pixel_stride, "px",
+                                                         "use every n-th BEV pixel in u and v")
+                                              .range(1, 64)),
+                              value_field(ParamSpec::Int("max_points", ex.max_points, "",
+                                                         "per frame; thinned evenly beyond it")
+                                              .range(1, 10000000))})}),
+          section_field(
+              "backend", "mapping back-end",
+              {plugin_slot_field("loop_detector", AVM_FAMILY_LOOP_DETECTOR,
+                                 "loop closure between submaps (ordinary or spq)"),
+               section_field(
+                   "submap", "SubMapper",
+                   {value_field(ParamSpec::Int("keyframes_per_submap", sm.keyframes_per_submap, "",
+                                               "keyframes inserted into one submap")
+                                    .range(2, 100000)),
+                    value_field(ParamSpec::Double("next_submap_at", sm.next_submap_at, "",
+                                                  "fraction of a submap's keyframes after "
+                                                  "which the next one starts (paper: 0.5)")
+                                    .range(0.05, 1.0))}),
+               section_field("pose_graph", "global optimizer (Ceres)",
+                             {value_field(ParamSpec::Enum(
+                                  "mode", pose_graph_mode_name(pg.mode), {"se2", "se3"},
+                                  "se2: x, y, yaw (DESIGN §5); se3: full pose")),
+                              value_field(ParamSpec::Int("max_iterations", pg.max_iterations, "",
+                                                         "solver iterations per optimization")
+                                              .range(1, 100000))})}),
+          section_field(
+              "output", "what the run writes",
+              {run_dir,
+               value_field(ParamSpec::Int("save_label_images_every", out.save_label_images_every,
+                                          "", "every n-th keyframe's label image; 0 = none")
+                               .range(0, 1000000000)),
+               section_field(
+                   "dds", "publishing over Cyclone DDS",
+                   {value_field(ParamSpec::Bool("enabled", out.dds.enabled,
+                                                "publish pose, odometry, tf, status and map")),
+                    value_field(ParamSpec::Int("domain_id", out.dds.domain_id, "", "the DDS domain")
+                                    .range(0, 232))})}),
+          records_field(
+              "classes", "semantic classes (DESIGN §5); id 255 is reserved for ignore",
+              {value_field(
+                   ParamSpec::Int("id", 0, "", "label value in the LABEL8 images").range(0, 254),
+                   Presence::kRequired),
+               value_field(ParamSpec::String("name", "", "class name, e.g. lane_line"),
+                           Presence::kRequired),
+               value_field(ParamSpec::Double("spq_weight", default_class.spq_weight, "",
+                                             "weight in the SPQ loop detector's scoring")
+                               .range(0.0, 1000.0))},
+              "name", {"id", "name"}, 1, classes_yaml(d.classes)),
+      });
+}
+
+}  // namespace
+
+const Field& config_schema() {
+  static const Field schema = build();
+  return schema;
+}
+
+}  // namespace avm::config

@@ -1,0 +1,3 @@
+config_version: 1
+plugin_dirs: [a, b
+seed: 2

@@ -1,0 +1,4 @@
+rig_version: 1
+cameras:
+  - name: front
+   model: pinhole
