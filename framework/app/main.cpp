@@ -8,11 +8,13 @@
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "avm/sdk/abi.h"
-#include "exit_codes.h"
-#include "plugins_command.h"
-#include "run_command.h"
+#include "framework/app/exit_codes.h"
+#include "framework/app/plugins_command.h"
+#include "framework/app/run_command.h"
 
 int main(int argc, char** argv) {
   using namespace avm::app;
@@ -28,7 +30,7 @@ int main(int argc, char** argv) {
       "Run 'avm-slam <command> --help' for a command's options.\n"
       "Exit codes: 0 success, 1 runtime failure, 2 usage or configuration error.");
   int exit_code = kSuccess;
-  add_run_command(app, &exit_code);
+  add_run_command(app, std::vector<std::string>(argv, argv + argc), &exit_code);
   add_plugins_command(app, &exit_code);
   try {
     app.parse(argc, argv);

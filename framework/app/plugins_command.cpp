@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The avm-slam Authors
-#include "plugins_command.h"
+#include "framework/app/plugins_command.h"
 
 #include <algorithm>
 #include <iostream>
@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "avm/sdk/family.h"
-#include "exit_codes.h"
+#include "framework/app/exit_codes.h"
 #include "framework/plugin/plugin_registry.h"
 
 namespace avm::app {

@@ -1,63 +1,210 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The avm-slam Authors
-#include "run_command.h"
+#include "framework/app/run_command.h"
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "avm/sdk/family.h"
-#include "exit_codes.h"
+#include "framework/app/exit_codes.h"
+#include "framework/app/run_stages.h"
+#include "framework/config/config_loader.h"
+#include "framework/config/problem.h"
+#include "framework/config/registry_plugin_schemas.h"
+#include "framework/eval/ate.h"
+#include "framework/eval/drift.h"
+#include "framework/io/run_directory.h"
+#include "framework/io/tum_trajectory.h"
+#include "framework/pipeline/pipeline.h"
 #include "framework/plugin/plugin_registry.h"
+#include "framework/rig/rig_loader.h"
+#include "framework/runtime/initialization_gate.h"
+#include "framework/runtime/sensor_event.h"
 
 namespace avm::app {
 namespace {
 
+namespace fs = std::filesystem;
+using nlohmann::json;
+
 struct RunOptions {
+  std::string config;  // "" = the built-in configs/default.yaml
+  std::vector<std::string> sets;
   std::vector<std::string> plugin_dirs;
+  std::string run_dir;  // "" = output.run_dir
+  int threads = 1;
+  bool strict = false;
+  bool print_config = false;
+  std::vector<std::string> command_line;
 };
 
-// The pipeline in order (DESIGN.md §1); each stage lands with its issue.
-const char* const kStagesNotBuilt =
-    "configuration and rig, runtime and run directory, camera models, garage simulator, "
-    "stitching, flare removal, segmentation, fusion modes, semantic ICP, submaps, loop "
-    "closure, pose graph, DDS output, evaluation";
+std::string file_name(const std::string& path) { return fs::path(path).filename().string(); }
+
+json plugin_json(const plugin::PluginRegistry& registry, avm_family family,
+                 const std::string& name) {
+  const plugin::PluginLibrary* library = registry.find(family, name);
+  return {{"name", name}, {"version", library != nullptr ? library->info().version : ""}};
+}
+
+// The accuracy summary, from the run directory's files only (as `avm-slam eval` will).
+void print_accuracy(const io::RunDirectory& run) {
+  const fs::path truth = run.path() / "truth/trajectory.tum";
+  if (!fs::exists(truth)) {
+    std::cout << "accuracy: the source streams no ground truth\n";
+    return;
+  }
+  const auto gt = io::read_tum_trajectory(truth);
+  const auto est = io::read_tum_trajectory(run.path() / "trajectory.tum");
+  if (est.size() < 2) {
+    std::cout << "accuracy: fewer than 2 poses, nothing to compare\n";
+    return;
+  }
+  eval::AteOptions ate_options;
+  ate_options.alignment.mode = eval::AlignmentMode::kSE2;
+  const eval::AteResult ate = eval::compute_ate(gt, est, ate_options);
+  const eval::DriftResult drift = eval::compute_drift(gt, est);
+  std::cout << "accuracy: ATE (SE(2)-aligned) RMSE " << ate.translation_m.rmse << " m, max "
+            << ate.translation_m.max << " m over " << ate.matched << " poses; drift "
+            << drift.drift_percent << " % of " << drift.path_length_m << " m (end-point error "
+            << drift.endpoint_translation_error_m << " m)\n";
+}
 
 int run(const RunOptions& options) {
+  std::vector<std::string> sets = options.sets;
+  if (options.strict) sets.push_back("runtime.strict=true");
+
   plugin::DiscoveryOptions discovery;
   discovery.plugin_dirs = options.plugin_dirs;
-  const plugin::PluginRegistry registry = plugin::PluginRegistry::discover(discovery);
-  std::cout << "plugin kernel: " << registry.plugins().size() << " plugin(s) discovered";
-  for (const auto& family : sdk::kFamilies) {
-    size_t count = 0;
-    for (const auto& p : registry.plugins()) {
-      count += p.info().family == family.family ? 1 : 0;
+  config::LoadedConfig loaded;
+  rig::LoadedRig rig;
+  std::unique_ptr<plugin::PluginRegistry> registry;
+  try {
+    for (const auto& d : config::plugin_dirs_of(options.config, sets)) {
+      discovery.plugin_dirs.push_back(d);
     }
-    if (count > 0) {
-      std::cout << ", " << count << " " << family.name;
+    registry =
+        std::make_unique<plugin::PluginRegistry>(plugin::PluginRegistry::discover(discovery));
+    const config::RegistryPluginSchemas schemas(*registry);
+    loaded = config::load_config(options.config, sets, &schemas);
+    if (options.print_config) {
+      std::cout << config::print_config(loaded);
+      return kSuccess;
     }
+    if (!loaded.config.rig.file.empty()) {
+      rig::RigLoadOptions rig_options;
+      rig_options.accept_unknown_camera_models = true;  // models of stages not built yet
+      rig =
+          rig::load_rig(loaded.config.rig.file, loaded.config.rig.overrides, &schemas, rig_options);
+      for (const auto& w : rig.warnings) std::cerr << "warning: " << w.to_string() << "\n";
+    }
+  } catch (const config::ConfigError& e) {
+    std::cerr << e.what() << (std::string(e.what()).back() == '\n' ? "" : "\n");
+    return kUsage;
   }
-  std::cout << "; " << registry.refused().size() << " refused";
+  for (const auto& r : registry->refused()) std::cerr << "warning: refused " << r.message() << "\n";
+
+  const config::Config& c = loaded.config;
+  std::cout << "configuration: " << loaded.file << " (valid)";
+  if (!c.rig.file.empty()) {
+    std::cout << "; rig: " << rig.file << " (" << rig.rig.cameras.size() << " cameras, BEV "
+              << rig.rig.bev.width_px << "x" << rig.rig.bev.height_px << ")";
+  }
   std::cout << "\n";
-  for (const auto& r : registry.refused()) {
-    std::cout << "  refused: " << r.message() << "\n";
+  const std::vector<std::string> not_built = stages_not_built(c);
+  if (!c.source.enabled() || !c.fusion.enabled()) {
+    std::cout << "avm-slam run: stages not built yet: " << join(not_built) << "\n";
+    return kSuccess;
   }
-  std::cout << "avm-slam run: stages not built yet: " << kStagesNotBuilt << "\n";
+
+  const fs::path run_dir =
+      options.run_dir.empty() ? fs::path(c.output.run_dir) : fs::path(options.run_dir);
+  const io::RunDirectory run = io::RunDirectory::create(run_dir);
+  run.write_json(
+      io::kRunManifestFile,
+      {{"avm_slam", AVM_VERSION},
+       {"git", AVM_GIT_SHA},
+       {"plugin_abi", std::to_string(AVM_ABI_MAJOR) + "." + std::to_string(AVM_ABI_MINOR)},
+       {"seed", c.seed},
+       {"config", file_name(loaded.file)},
+       {"rig", c.rig.file.empty() ? "" : file_name(rig.file)},
+       {"source", plugin_json(*registry, AVM_FAMILY_SOURCE, c.source.plugin)},
+       {"fusion", plugin_json(*registry, AVM_FAMILY_FUSION_MODE, c.fusion.plugin)}});
+  run.write_text("config.yaml", config::print_config(loaded));
+  if (!c.rig.file.empty()) run.write_text("rig.yaml", rig::print_rig(rig));
+
+  pipeline::PipelineOptions pipeline_options;
+  pipeline_options.source = c.source;
+  pipeline_options.fusion = c.fusion;
+  pipeline_options.init.timeout_s = c.init.timeout_s;
+  pipeline_options.reorder.reorder_window_ns =
+      static_cast<int64_t>(std::llround(c.runtime.reorder_window_s * 1e9));
+  pipeline_options.reorder.strict_stamps = c.runtime.strict;
+  pipeline_options.real_time = c.runtime.mode == config::RunMode::kRealtime;
+  pipeline_options.real_time_rate = c.runtime.realtime_rate;
+  pipeline_options.threads = options.threads;
+  pipeline_options.stages_not_built = not_built;
+
+  pipeline::RunReport report;
+  try {
+    report = pipeline::run_pipeline(*registry, pipeline_options, run);
+  } catch (const std::exception& e) {
+    std::cerr << "avm-slam run: " << e.what() << "\n"
+              << "run directory: " << run.path().string()
+              << " (summary.json records the failure)\n";
+    return kRuntimeFailure;
+  }
+  report.timing["command_line"] = options.command_line;
+  report.timing["run_dir"] = fs::absolute(run.path()).string();
+  run.write_json("timing.json", report.timing);
+
+  std::cout << "run directory: " << run.path().string() << "\n"
+            << "frames: " << report.images << " images, " << report.poses << " poses";
+  if (report.initialized_at_ns) {
+    std::cout << " (initialized at t=" << runtime::format_stamp(*report.initialized_at_ns) << " s)";
+  }
+  std::cout << "; sensors: " << report.counts_summary << "\n";
+  print_accuracy(run);
+  std::cout << "avm-slam run: stages not built yet: " << join(not_built) << "\n";
   return kSuccess;
 }
 
 }  // namespace
 
-void add_run_command(CLI::App& app, int* exit_code) {
+void add_run_command(CLI::App& app, const std::vector<std::string>& command_line, int* exit_code) {
   auto options = std::make_shared<RunOptions>();
+  options->command_line = command_line;
   CLI::App* cmd = app.add_subcommand(
       "run",
-      "Run the SLAM pipeline on the configured source (default: the built-in simulated "
-      "garage). Until every stage exists it runs the furthest one and names the rest.");
+      "Run the SLAM pipeline on the configured source (default: the built-in simulated garage, "
+      "configs/default.yaml) and write a run directory. Until every stage exists it runs the "
+      "furthest one and names the rest.");
+  cmd->add_option("-c,--config", options->config,
+                  "Configuration file (default: the built-in configs/default.yaml)");
+  cmd->add_option("--set", options->sets,
+                  "Override one key, e.g. --set init.timeout_s=2 or "
+                  "--set fusion.params.mode=wheel (repeatable; applied in order)");
+  cmd->add_flag("--print-config", options->print_config,
+                "Print the effective configuration with every default, then exit; feeding it "
+                "back with --config reproduces the run");
   cmd->add_option("--plugin-dir", options->plugin_dirs,
                   "Search this folder for plugins first (repeatable)");
-  cmd->footer("Exit codes: 0 success, 1 runtime failure, 2 usage or configuration error.");
+  cmd->add_option("--run-dir", options->run_dir,
+                  "Write the run here instead of output.run_dir (a previous run there is "
+                  "replaced; any other non-empty folder is refused)");
+  cmd->add_option("--threads", options->threads,
+                  "Thread budget of each plugin instance; offline output does not depend on it")
+      ->check(CLI::Range(1, 256));
+  cmd->add_flag("--strict", options->strict,
+                "Fail on a sample out of time order instead of dropping it "
+                "(same as --set runtime.strict=true)");
+  cmd->footer(
+      "Outputs: see docs/run-output.md. Configuration keys: docs/configuration.md.\n"
+      "Exit codes: 0 success, 1 runtime failure (e.g. a required sensor never gave data), "
+      "2 usage or configuration error (every problem is listed as file:line:col: key: "
+      "expectation).");
   cmd->callback([options, exit_code] { *exit_code = run(*options); });
 }
 

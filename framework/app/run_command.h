@@ -7,10 +7,13 @@
 #define AVM_FRAMEWORK_APP_RUN_COMMAND_H_
 
 #include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
 
 namespace avm::app {
 
-void add_run_command(CLI::App& app, int* exit_code);
+// `command_line` is recorded in the run's timing.json.
+void add_run_command(CLI::App& app, const std::vector<std::string>& command_line, int* exit_code);
 
 }  // namespace avm::app
 

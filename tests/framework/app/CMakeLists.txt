@@ -2,7 +2,7 @@
 # Copyright 2026 The avm-slam Authors
 # The avm-slam command as a user runs it: exit codes, help, version, plugin listing.
 find_package(nlohmann_json 3 REQUIRED)
-avm_add_test(avm_cli_test SOURCES main_test.cpp plugins_command_test.cpp
+avm_add_test(avm_cli_test SOURCES main_test.cpp plugins_command_test.cpp run_command_test.cpp
              LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(avm_cli_test PRIVATE
   AVM_SLAM_EXE="$<TARGET_FILE:avm-slam>"

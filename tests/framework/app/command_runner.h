@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
@@ -31,8 +32,11 @@ inline std::string slurp(const std::string& path) {
 
 // `args` is appended to the executable verbatim (the caller quotes).
 inline CommandResult run_avm_slam(const std::string& args, const std::string& env = "") {
-  const std::string dir = ::testing::TempDir();
-  const std::string out = dir + "avm_cli_out.txt", err = dir + "avm_cli_err.txt";
+  // Unique per process and call: CTest runs tests in parallel processes.
+  static int calls = 0;
+  const std::string stem = ::testing::TempDir() + "avm_cli_" + std::to_string(::getpid()) + "_" +
+                           std::to_string(calls++);
+  const std::string out = stem + ".out", err = stem + ".err";
   const std::string command = env + (env.empty() ? "" : " ") + AVM_SLAM_EXE + " " + args +
                               " </dev/null >" + out + " 2>" + err;
   const int status = std::system(command.c_str());
@@ -40,6 +44,8 @@ inline CommandResult run_avm_slam(const std::string& args, const std::string& en
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = slurp(out);
   r.err = slurp(err);
+  std::remove(out.c_str());
+  std::remove(err.c_str());
   return r;
 }
 

@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The avm-slam Authors
+#include "framework/app/run_stages.h"
+
+namespace avm::app {
+namespace {
+
+struct Stage {
+  const char* name;
+  const config::PluginSlot* slot;  // null: a kernel stage, not built yet
+};
+
+}  // namespace
+
+std::vector<std::string> stages_not_built(const config::Config& c) {
+  const Stage stages[] = {
+      {"source", &c.source},
+      {"fusion", &c.fusion},
+      {"stitching", &c.frontend.stitcher},
+      {"flare removal", &c.frontend.flare_remover},
+      {"segmentation", &c.frontend.segmenter},
+      {"semantic extraction", nullptr},
+      {"semantic ICP", &c.frontend.matcher},
+      {"keyframes and submaps", nullptr},
+      {"loop detection", &c.backend.loop_detector},
+      {"pose graph", nullptr},
+      {"DDS output", nullptr},
+  };
+  std::vector<std::string> out;
+  for (const Stage& s : stages) {
+    if (s.slot == nullptr) {
+      out.emplace_back(s.name);
+    } else if (!s.slot->enabled()) {
+      out.push_back(std::string(s.name) + " (no plugin configured)");
+    }
+  }
+  return out;
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& i : items) out += (out.empty() ? "" : ", ") + i;
+  return out.empty() ? "none" : out;
+}
+
+}  // namespace avm::app

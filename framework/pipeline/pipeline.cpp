@@ -1,0 +1,200 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The avm-slam Authors
+#include "framework/pipeline/pipeline.h"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "avm/sdk/sdk.h"
+#include "framework/io/stamped_pose.h"
+#include "framework/runtime/data_clock.h"
+#include "framework/runtime/event_source.h"
+#include "framework/runtime/offline_executor.h"
+#include "framework/runtime/real_time_executor.h"
+#include "framework/runtime/sensor_event.h"
+
+namespace avm::pipeline {
+namespace {
+
+using nlohmann::json;
+
+io::StampedPose to_stamped_pose(const avm_stamped_pose& p) {
+  io::StampedPose out;
+  out.stamp_ns = p.stamp_ns;
+  out.p_ref_body = {p.pose.translation[0], p.pose.translation[1], p.pose.translation[2]};
+  out.q_ref_body = Eigen::Quaterniond(p.pose.rotation_xyzw[3], p.pose.rotation_xyzw[0],
+                                      p.pose.rotation_xyzw[1], p.pose.rotation_xyzw[2]);
+  return out;
+}
+
+// Routes dispatched events: the gate sees each first; motion samples always reach the fusion
+// mode; a camera frame gets a predicted pose once initialized; ground truth is only recorded.
+class PipelineConsumer : public runtime::EventConsumer {
+ public:
+  PipelineConsumer(const sdk::FusionMode& fusion, runtime::InitializationGate* gate)
+      : fusion_(fusion), gate_(gate) {}
+
+  void consume(const runtime::SensorEvent& event) override {
+    gate_->observe(event);
+    switch (event.sensor) {
+      case runtime::Sensor::kImu:
+        fusion_.add_imu(event.imu);
+        break;
+      case runtime::Sensor::kWheels:
+        fusion_.add_wheels(event.wheels);
+        break;
+      case runtime::Sensor::kCameras:
+        ++images_;
+        if (gate_->initialized()) {
+          const avm_stamped_pose T_odom_base = fusion_.predict(event.stamp_ns);
+          check_pose(T_odom_base, event.stamp_ns);
+          trajectory_.push_back(to_stamped_pose(T_odom_base));
+        }
+        break;
+      case runtime::Sensor::kGroundTruth:
+        truth_.push_back(to_stamped_pose(event.ground_truth));
+        break;
+    }
+  }
+
+  int64_t images() const { return images_; }
+  const std::vector<io::StampedPose>& trajectory() const { return trajectory_; }
+  const std::vector<io::StampedPose>& truth() const { return truth_; }
+
+ private:
+  void check_pose(const avm_stamped_pose& p, int64_t stamp_ns) const {
+    double norm2 = 0.0;
+    bool finite = true;
+    for (double t : p.pose.translation) finite = finite && std::isfinite(t);
+    for (double q : p.pose.rotation_xyzw) {
+      finite = finite && std::isfinite(q);
+      norm2 += q * q;
+    }
+    if (!finite || std::abs(norm2 - 1.0) > 1e-6) {
+      throw sdk::Error(AVM_ERROR_RUNTIME, "fusion mode '" + gate_->fusion_mode() +
+                                              "' predicted an invalid pose at " +
+                                              runtime::format_stamp(stamp_ns) +
+                                              " s (non-finite or non-unit quaternion)");
+    }
+  }
+
+  sdk::FusionMode fusion_;
+  runtime::InitializationGate* gate_;
+  int64_t images_ = 0;
+  std::vector<io::StampedPose> trajectory_;
+  std::vector<io::StampedPose> truth_;
+};
+
+json counts_json(const runtime::RunCounts& counts) {
+  json out = json::object();
+  for (const runtime::Sensor s : runtime::kSensorOrder) {
+    const runtime::SensorCounts& c = counts[s];
+    if (c.read == 0) continue;
+    out[runtime::sensor_name(s)] = {{"read", c.read},
+                                    {"dispatched", c.dispatched},
+                                    {"dropped_not_increasing", c.dropped_not_increasing},
+                                    {"dropped_late", c.dropped_late}};
+  }
+  return out;
+}
+
+plugin::InstanceOptions instance_options(const std::string& slot, const PipelineOptions& options,
+                                         const runtime::DataClock& clock) {
+  plugin::InstanceOptions o;
+  o.instance_name = slot;
+  o.thread_budget = options.threads;
+  o.clock = clock.function();
+  return o;
+}
+
+}  // namespace
+
+RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOptions& options,
+                       const io::RunDirectory& run) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  json summary;
+  summary["stages_not_built"] = options.stages_not_built;
+  summary["fusion_mode"] = options.fusion.plugin;
+  summary["source"] = options.source.plugin;
+  RunReport report;
+
+  runtime::DataClock clock;
+  const plugin::PluginInstance source =
+      registry.create(AVM_FAMILY_SOURCE, options.source.plugin, options.source.params,
+                      instance_options("source", options, clock));
+  const plugin::PluginInstance fusion =
+      registry.create(AVM_FAMILY_FUSION_MODE, options.fusion.plugin, options.fusion.params,
+                      instance_options("fusion", options, clock));
+  const auto fusion_client = fusion.client<sdk::FusionMode, avm_fusion_mode_table>();
+  runtime::InitializationGate gate(options.fusion.plugin, fusion_client.required_sensors(),
+                                   options.init);
+  summary["initialization"]["required"] =
+      runtime::sensor_mask_names(fusion_client.required_sensors());
+  PipelineConsumer consumer(fusion_client, &gate);
+  const runtime::EventSource events =
+      runtime::sdk_event_source(source.client<sdk::Source, avm_source_table>());
+
+  runtime::RunSummary executed;
+  json execution;
+  try {
+    if (options.real_time) {
+      runtime::RealTimeOptions rt;
+      rt.reorder = options.reorder;
+      rt.rate = options.real_time_rate;
+      const runtime::RealTimeSummary r =
+          runtime::RealTimeExecutor(rt, runtime::WallClock::steady(), &clock).run(events, consumer);
+      executed = r.run;
+      execution["max_lateness_s"] = static_cast<double>(r.max_lateness_ns) * 1e-9;
+      execution["sleeps"] = r.sleeps;
+    } else {
+      executed = runtime::OfflineExecutor(options.reorder, &clock).run(events, consumer);
+    }
+    gate.finish();
+  } catch (const std::exception& e) {
+    summary["status"] = "failed";
+    summary["error"] = e.what();
+    summary["images"] = consumer.images();
+    run.write_json("summary.json", summary);
+    throw;
+  }
+
+  report.images = consumer.images();
+  report.poses = static_cast<int64_t>(consumer.trajectory().size());
+  report.initialized_at_ns = gate.initialized_at_ns();
+  report.truth_poses = static_cast<int64_t>(consumer.truth().size());
+  report.counts_summary = executed.counts.summary();
+
+  run.write_trajectory("trajectory.tum", consumer.trajectory(),
+                       {"T_odom_base of base_link at each camera frame (fusion-mode prediction)",
+                        "stamp tx ty tz qx qy qz qw"});
+  if (!consumer.truth().empty()) {
+    run.write_trajectory("truth/trajectory.tum", consumer.truth(),
+                         {"T_world_base ground truth from the source; read only by framework/eval",
+                          "stamp tx ty tz qx qy qz qw"});
+  }
+  summary["status"] = "ok";
+  summary["images"] = report.images;
+  summary["poses"] = report.poses;
+  summary["truth_poses"] = report.truth_poses;
+  summary["initialization"]["initialized_at"] =
+      report.initialized_at_ns ? runtime::format_stamp(*report.initialized_at_ns) : "";
+  summary["sensors"] = counts_json(executed.counts);
+  if (executed.first_stamp_ns && executed.last_stamp_ns) {
+    summary["data_span"] = {{"first", runtime::format_stamp(*executed.first_stamp_ns)},
+                            {"last", runtime::format_stamp(*executed.last_stamp_ns)}};
+  }
+  run.write_json("summary.json", summary);
+
+  report.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  execution["wall_time_s"] = report.wall_time_s;
+  execution["threads"] = options.threads;
+  execution["mode"] = options.real_time ? "real_time" : "offline";
+  execution["source_library"] = source.library().path();
+  execution["fusion_library"] = fusion.library().path();
+  report.timing = std::move(execution);
+  return report;
+}
+
+}  // namespace avm::pipeline

@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The avm-slam Authors
+//
+// The pipeline of one run (DESIGN.md §1), as far as it is built: the source plugin's events go
+// through the runtime (reorder window, per-sensor queues, offline or real-time executor) to the
+// initialization gate and the fusion mode; once initialized, every camera frame gets the fusion
+// mode's predicted T_odom_base. The front-end perception, matching and the back-end join here
+// as their stages land; until then the run records which stages are not built.
+//
+// Outputs (docs/run-output.md): trajectory.tum, truth/trajectory.tum when the source streams
+// ground truth (written here, read only by framework/eval), summary.json. The caller writes
+// manifest.json, config.yaml, rig.yaml and timing.json (from RunReport::timing).
+//
+// Deterministic offline: every file but timing.json depends only on the configuration and the
+// source's data, not on the thread count or the machine.
+#ifndef AVM_FRAMEWORK_PIPELINE_PIPELINE_H_
+#define AVM_FRAMEWORK_PIPELINE_PIPELINE_H_
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "framework/config/config.h"
+#include "framework/io/run_directory.h"
+#include "framework/plugin/plugin_registry.h"
+#include "framework/runtime/initialization_gate.h"
+#include "framework/runtime/reorder_buffer.h"
+
+namespace avm::pipeline {
+
+using config::PluginSlot;
+
+struct PipelineOptions {
+  PluginSlot source;
+  PluginSlot fusion;
+  runtime::InitializationOptions init;
+  runtime::ReorderOptions reorder;
+  bool real_time = false;       // replay paced to the wall clock instead of as fast as possible
+  double real_time_rate = 1.0;  // data seconds per wall second, in real-time mode
+  int threads = 1;              // the thread budget given to each plugin instance; ≥ 1
+  // Stages of DESIGN.md §1 that have no implementation yet, for the summary and the one-line
+  // report, in pipeline order.
+  std::vector<std::string> stages_not_built;
+};
+
+// What the run did; the same facts summary.json holds.
+struct RunReport {
+  int64_t images = 0;
+  int64_t poses = 0;  // poses in trajectory.tum
+  std::optional<int64_t> initialized_at_ns;
+  int64_t truth_poses = 0;
+  std::string counts_summary;  // per-sensor read / dispatched / dropped, one line
+  double wall_time_s = 0.0;
+  // Wall-clock facts (durations, thread count, library paths) for timing.json, which the
+  // caller writes after adding its own (the command line): the one file determinism checks
+  // exclude.
+  nlohmann::json timing;
+};
+
+// Runs the pipeline and writes its outputs into `run`. Throws sdk::Error for plugin failures
+// and runtime::InitializationError when a required sensor never gives data; in both cases
+// summary.json is written first with "status": "failed" and the message.
+RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOptions& options,
+                       const io::RunDirectory& run);
+
+}  // namespace avm::pipeline
+
+#endif  // AVM_FRAMEWORK_PIPELINE_PIPELINE_H_
