@@ -3,10 +3,8 @@
 include(AvmTesting)
 add_subdirectory(plugins)
 add_subdirectory(sdk)
-foreach(_area io eval plugin config rig runtime app)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/framework/${_area}/CMakeLists.txt)
-    add_subdirectory(framework/${_area})
-  endif()
+foreach(_area io eval plugin config rig runtime pipeline app)
+  add_subdirectory(framework/${_area})
 endforeach()
 add_subdirectory(conformance)
 # Tests of the in-tree plugins, mirroring plugins/<family>/<name>/.
