@@ -94,10 +94,7 @@ int run(const RunOptions& options) {
       return kSuccess;
     }
     if (!loaded.config.rig.file.empty()) {
-      rig::RigLoadOptions rig_options;
-      rig_options.accept_unknown_camera_models = true;  // models of stages not built yet
-      rig =
-          rig::load_rig(loaded.config.rig.file, loaded.config.rig.overrides, &schemas, rig_options);
+      rig = rig::load_rig(loaded.config.rig.file, loaded.config.rig.overrides, &schemas);
       for (const auto& w : rig.warnings) std::cerr << "warning: " << w.to_string() << "\n";
     }
   } catch (const config::ConfigError& e) {
