@@ -6,6 +6,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core)
 add_library(avm_rig STATIC
   bev_geometry.cpp
+  bev_homography.cpp
   calibration_import.cpp
   rig.cpp
   rig_loader.cpp
