@@ -14,10 +14,8 @@
 #include "framework/config/config_loader.h"
 #include "framework/config/problem.h"
 #include "framework/config/registry_plugin_schemas.h"
-#include "framework/eval/ate.h"
-#include "framework/eval/drift.h"
+#include "framework/eval/run_accuracy.h"
 #include "framework/io/run_directory.h"
-#include "framework/io/tum_trajectory.h"
 #include "framework/pipeline/pipeline.h"
 #include "framework/plugin/plugin_registry.h"
 #include "framework/rig/rig_loader.h"
@@ -47,29 +45,6 @@ json plugin_json(const plugin::PluginRegistry& registry, avm_family family,
                  const std::string& name) {
   const plugin::PluginLibrary* library = registry.find(family, name);
   return {{"name", name}, {"version", library != nullptr ? library->info().version : ""}};
-}
-
-// The accuracy summary, from the run directory's files only (as `avm-slam eval` will).
-void print_accuracy(const io::RunDirectory& run) {
-  const fs::path truth = run.path() / "truth/trajectory.tum";
-  if (!fs::exists(truth)) {
-    std::cout << "accuracy: the source streams no ground truth\n";
-    return;
-  }
-  const auto gt = io::read_tum_trajectory(truth);
-  const auto est = io::read_tum_trajectory(run.path() / "trajectory.tum");
-  if (est.size() < 2) {
-    std::cout << "accuracy: fewer than 2 poses, nothing to compare\n";
-    return;
-  }
-  eval::AteOptions ate_options;
-  ate_options.alignment.mode = eval::AlignmentMode::kSE2;
-  const eval::AteResult ate = eval::compute_ate(gt, est, ate_options);
-  const eval::DriftResult drift = eval::compute_drift(gt, est);
-  std::cout << "accuracy: ATE (SE(2)-aligned) RMSE " << ate.translation_m.rmse << " m, max "
-            << ate.translation_m.max << " m over " << ate.matched << " poses; drift "
-            << drift.drift_percent << " % of " << drift.path_length_m << " m (end-point error "
-            << drift.endpoint_translation_error_m << " m)\n";
 }
 
 int run(const RunOptions& options) {
@@ -163,7 +138,7 @@ int run(const RunOptions& options) {
     std::cout << " (initialized at t=" << runtime::format_stamp(*report.initialized_at_ns) << " s)";
   }
   std::cout << "; sensors: " << report.counts_summary << "\n";
-  print_accuracy(run);
+  std::cout << "accuracy: " << eval::to_string(eval::evaluate_run_accuracy(run.path())) << "\n";
   std::cout << "avm-slam run: stages not built yet: " << join(not_built) << "\n";
   return kSuccess;
 }

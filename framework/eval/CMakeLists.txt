@@ -12,6 +12,7 @@ add_library(avm_eval STATIC
   error_statistics.cpp
   loop_truth.cpp
   relative_pose_error.cpp
+  run_accuracy.cpp
   segmentation.cpp)
 target_include_directories(avm_eval PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(avm_eval PUBLIC avm_io Eigen3::Eigen)

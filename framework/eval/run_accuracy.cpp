@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The avm-slam Authors
+#include "framework/eval/run_accuracy.h"
+
+#include <sstream>
+
+#include "framework/io/tum_trajectory.h"
+
+namespace avm::eval {
+
+RunAccuracy evaluate_run_accuracy(const std::filesystem::path& run_dir) {
+  RunAccuracy accuracy;
+  const std::filesystem::path truth = run_dir / "truth/trajectory.tum";
+  if (!std::filesystem::exists(truth)) {
+    accuracy.not_evaluated = "the source streams no ground truth";
+    return accuracy;
+  }
+  const auto ground_truth = io::read_tum_trajectory(truth);
+  const auto estimate = io::read_tum_trajectory(run_dir / "trajectory.tum");
+  if (estimate.size() < 2) {
+    accuracy.not_evaluated = "fewer than 2 poses, nothing to compare";
+    return accuracy;
+  }
+  AteOptions options;
+  options.alignment.mode = AlignmentMode::kSE2;
+  accuracy.ate_se2 = compute_ate(ground_truth, estimate, options);
+  accuracy.drift = compute_drift(ground_truth, estimate);
+  return accuracy;
+}
+
+std::string to_string(const RunAccuracy& a) {
+  if (a.not_evaluated) return *a.not_evaluated;
+  std::ostringstream s;
+  s << "ATE (SE(2)-aligned) RMSE " << a.ate_se2.translation_m.rmse << " m, max "
+    << a.ate_se2.translation_m.max << " m over " << a.ate_se2.matched << " poses; drift "
+    << a.drift.drift_percent << " % of " << a.drift.path_length_m << " m (end-point error "
+    << a.drift.endpoint_translation_error_m << " m)";
+  return s.str();
+}
+
+}  // namespace avm::eval
