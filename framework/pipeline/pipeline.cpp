@@ -45,6 +45,7 @@ class PipelineConsumer : public runtime::EventConsumer {
         fusion_.add_wheels(event.wheels);
         break;
       case runtime::Sensor::kCameras:
+      case runtime::Sensor::kBev:
         ++images_;
         if (gate_->initialized()) {
           const avm_stamped_pose T_odom_base = fusion_.predict(event.stamp_ns);
@@ -55,6 +56,8 @@ class PipelineConsumer : public runtime::EventConsumer {
       case runtime::Sensor::kGroundTruth:
         truth_.push_back(to_stamped_pose(event.ground_truth));
         break;
+      case runtime::Sensor::kTruthImages:
+        break;  // for framework/eval through the run directory once perception lands
     }
   }
 

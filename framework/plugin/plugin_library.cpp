@@ -102,10 +102,9 @@ std::string check_descriptor(const avm_plugin_descriptor* d) {
 }  // namespace
 
 size_t required_table_size(avm_family family, uint32_t api_minor) {
-  // One row per family: the table size each API minor requires. Every family table is at
-  // minor 1 so far; appending an entry in minor 2 adds offsetof(<first minor-2 entry>) as the
-  // minor-1 requirement and sizeof as the minor-2 one.
-  (void)api_minor;
+  // One row per family: the table size each API minor requires. A family that appended
+  // entries in minor n requires offsetof(<first minor-n entry>) below n and sizeof from n on;
+  // a family unchanged since minor 1 requires sizeof throughout.
   switch (family) {
     case AVM_FAMILY_CAMERA_MODEL:
       return sizeof(avm_camera_model_table);
@@ -122,7 +121,7 @@ size_t required_table_size(avm_family family, uint32_t api_minor) {
     case AVM_FAMILY_LOOP_DETECTOR:
       return sizeof(avm_loop_detector_table);
     case AVM_FAMILY_SOURCE:
-      return sizeof(avm_source_table);
+      return api_minor < 2 ? offsetof(avm_source_table, rig_yaml) : sizeof(avm_source_table);
   }
   return 0;
 }

@@ -63,12 +63,15 @@ InitializationGate::InitializationGate(std::string fusion_mode, uint32_t require
       timeout_text_(seconds_text(options.timeout_s)) {}
 
 bool InitializationGate::observe(const SensorEvent& event) {
-  if (initialized() || event.sensor == Sensor::kGroundTruth) {
+  if (initialized() || event.sensor == Sensor::kGroundTruth ||
+      event.sensor == Sensor::kTruthImages) {
     return initialized();
   }
-  seen_ |= static_cast<uint32_t>(sensor_kind(event.sensor));
+  // A BEV frame stands in for the camera images it was stitched from.
+  seen_ |= event.sensor == Sensor::kBev ? static_cast<uint32_t>(AVM_SENSOR_CAMERAS)
+                                        : static_cast<uint32_t>(sensor_kind(event.sensor));
   last_stamp_ns_ = event.stamp_ns;
-  if (event.sensor == Sensor::kCameras && !first_image_ns_) {
+  if ((event.sensor == Sensor::kCameras || event.sensor == Sensor::kBev) && !first_image_ns_) {
     first_image_ns_ = event.stamp_ns;
   }
 

@@ -37,8 +37,9 @@ ReorderOptions checked(const ReorderOptions& options) {
 ReorderBuffer::ReorderBuffer(const ReorderOptions& options)
     : options_(checked(options)),
       // Indexed by sensor_index(), i.e. in kSensorOrder.
-      queues_{SensorQueue(Sensor::kImu), SensorQueue(Sensor::kWheels),
-              SensorQueue(Sensor::kCameras), SensorQueue(Sensor::kGroundTruth)} {}
+      queues_{SensorQueue(Sensor::kImu),         SensorQueue(Sensor::kWheels),
+              SensorQueue(Sensor::kCameras),     SensorQueue(Sensor::kBev),
+              SensorQueue(Sensor::kGroundTruth), SensorQueue(Sensor::kTruthImages)} {}
 
 bool ReorderBuffer::push(SensorEvent* event) {
   SensorCounts& counts = counts_[event->sensor];

@@ -2,6 +2,7 @@
 // Copyright 2026 The avm-slam Authors
 #include "framework/runtime/sensor_event.h"
 
+#include <array>
 #include <cstdio>
 
 #include "avm/sdk/status.h"
@@ -25,6 +26,41 @@ void check_payload_stamp(Sensor sensor, int64_t payload_stamp_ns, int64_t event_
                               " event without its payload");
 }
 
+// The pixel format each truth image must have (AVM_TRUTH_* order).
+constexpr std::array<uint32_t, 3> kTruthFormats = {AVM_PIXEL_LABEL8, AVM_PIXEL_BGR8,
+                                                   AVM_PIXEL_GRAY8};
+constexpr std::array<const char*, 3> kTruthNames = {"labels", "flare-free BEV", "flare mask"};
+
+void copy_images(Sensor sensor, const avm_source_event& view, SensorEvent* event) {
+  if (view.images == nullptr || view.image_count == 0) {
+    missing_payload(sensor);
+  }
+  const size_t expected = sensor == Sensor::kBev ? 1 : sensor == Sensor::kTruthImages ? 3 : 0;
+  if (expected != 0 && view.image_count != expected) {
+    throw sdk::invalid_argument(std::string("source event: ") + sensor_name(sensor) + " with " +
+                                std::to_string(view.image_count) + " images; expected " +
+                                std::to_string(expected));
+  }
+  event->images.resize(view.image_count);
+  for (size_t i = 0; i < view.image_count; ++i) {
+    const char* what = sensor == Sensor::kCameras ? "camera" : sensor_name(sensor);
+    try {
+      sdk::check_image_view(view.images[i], "image");  // short: no allocation per call
+    } catch (const sdk::Error& e) {
+      throw sdk::invalid_argument(std::string("source event: ") + what + " " +
+                                  std::to_string(i) + " " + e.what());
+    }
+    if (sensor == Sensor::kBev && view.images[i].format != AVM_PIXEL_BGR8) {
+      throw sdk::invalid_argument("source event: bev image is not BGR8");
+    }
+    if (sensor == Sensor::kTruthImages && view.images[i].format != kTruthFormats[i]) {
+      throw sdk::invalid_argument(std::string("source event: truth image ") + kTruthNames[i] +
+                                  " has the wrong pixel format");
+    }
+    event->images[i].assign(view.images[i]);
+  }
+}
+
 }  // namespace
 
 const char* sensor_name(Sensor sensor) {
@@ -35,8 +71,12 @@ const char* sensor_name(Sensor sensor) {
       return "wheels";
     case Sensor::kCameras:
       return "cameras";
+    case Sensor::kBev:
+      return "bev";
     case Sensor::kGroundTruth:
       return "ground_truth";
+    case Sensor::kTruthImages:
+      return "truth_images";
   }
   return "unknown";
 }
@@ -49,8 +89,12 @@ avm_sensor_kind sensor_kind(Sensor sensor) {
       return AVM_SENSOR_WHEELS;
     case Sensor::kCameras:
       return AVM_SENSOR_CAMERAS;
+    case Sensor::kBev:
+      return AVM_SENSOR_BEV;
     case Sensor::kGroundTruth:
       return AVM_SENSOR_GROUND_TRUTH;
+    case Sensor::kTruthImages:
+      return AVM_SENSOR_TRUTH_IMAGES;
   }
   return AVM_SENSOR_GROUND_TRUTH;
 }
@@ -115,18 +159,9 @@ void copy_event(const avm_source_event& view, SensorEvent* event) {
       event->ground_truth = *view.ground_truth;
       break;
     case Sensor::kCameras:
-      if (view.images == nullptr || view.image_count == 0) {
-        missing_payload(*sensor);
-      }
-      event->images.resize(view.image_count);
-      for (size_t i = 0; i < view.image_count; ++i) {
-        try {
-          sdk::check_image_view(view.images[i], "image");  // short: no allocation per call
-        } catch (const sdk::Error& e) {
-          throw sdk::invalid_argument("source event: camera " + std::to_string(i) + " " + e.what());
-        }
-        event->images[i].assign(view.images[i]);
-      }
+    case Sensor::kBev:
+    case Sensor::kTruthImages:
+      copy_images(*sensor, view, event);
       break;
   }
 }

@@ -5,14 +5,16 @@
 // returned (abi.h avm_source_event, whose views are valid only until the next call).
 //
 // The fixed sensor order, which breaks ties between equal stamps, is
-//     imu, wheels, cameras, ground_truth.
+//     imu, wheels, cameras, bev, ground_truth, truth_images.
 // Motion samples come before the image set of the same stamp so that, when the front-end asks
 // the fusion mode for the pose at an image's stamp, every IMU and wheel sample up to and
 // including that stamp has already been added: the prediction interpolates instead of
 // extrapolating, and it does not depend on how the source happened to interleave the sensors.
 // IMU precedes wheels for the same reason one level down (a fusion mode that integrates the
-// gyro between wheel samples sees the rate at t before the wheel sample at t). Ground truth is
-// last: nothing in the pipeline reads it, so it only annotates what was dispatched before it.
+// gyro between wheel samples sees the rate at t before the wheel sample at t). A BEV frame (an
+// AVM unit's output, in place of the camera images) is an image frame like a camera set. Ground
+// truth comes last: nothing in the pipeline reads it, so it only annotates what was dispatched
+// before it.
 #ifndef AVM_FRAMEWORK_RUNTIME_SENSOR_EVENT_H_
 #define AVM_FRAMEWORK_RUNTIME_SENSOR_EVENT_H_
 
@@ -28,16 +30,25 @@
 namespace avm::runtime {
 
 // The sensors, enumerated in the fixed dispatch order for equal stamps (see above).
-enum class Sensor : int { kImu = 0, kWheels = 1, kCameras = 2, kGroundTruth = 3 };
+enum class Sensor : int {
+  kImu = 0,
+  kWheels = 1,
+  kCameras = 2,
+  kBev = 3,
+  kGroundTruth = 4,
+  kTruthImages = 5
+};
 
-inline constexpr int kSensorCount = 4;
+inline constexpr int kSensorCount = 6;
 inline constexpr std::array<Sensor, kSensorCount> kSensorOrder = {
-    Sensor::kImu, Sensor::kWheels, Sensor::kCameras, Sensor::kGroundTruth};
+    Sensor::kImu, Sensor::kWheels,      Sensor::kCameras,
+    Sensor::kBev, Sensor::kGroundTruth, Sensor::kTruthImages};
 
 // Position in the fixed order, 0 first; also the index into per-sensor arrays.
 inline int sensor_index(Sensor sensor) { return static_cast<int>(sensor); }
 
-// "imu", "wheels", "cameras", "ground_truth": how messages, logs and summaries name a sensor.
+// "imu", "wheels", "cameras", "bev", "ground_truth", "truth_images": how messages, logs and
+// summaries name a sensor.
 const char* sensor_name(Sensor sensor);
 
 // The avm_sensor_kind bit of a sensor, and back (nullopt unless exactly one known bit is set).
@@ -55,11 +66,17 @@ struct SensorEvent {
   Sensor sensor = Sensor::kImu;
   int64_t stamp_ns = 0;  // [ns]; equals the payload's own stamp for imu, wheels, ground truth
   // kCameras: one image per rig camera, rig order; each keeps the stamp of its view.
+  // kBev: one BGR8 image. kTruthImages: labels, flare-free BEV, flare mask (AVM_TRUTH_*).
   std::vector<sdk::Image> images;
   avm_imu_sample imu{};             // kImu: in the imu frame
   avm_wheel_sample wheels{};        // kWheels
   avm_stamped_pose ground_truth{};  // kGroundTruth: T_world_base
 };
+
+// Whether the sensor's events carry images (cameras, bev, truth_images).
+inline bool carries_images(Sensor sensor) {
+  return sensor == Sensor::kCameras || sensor == Sensor::kBev || sensor == Sensor::kTruthImages;
+}
 
 // Whether `a` is dispatched before `b`: earlier stamp first, equal stamps in the fixed order.
 inline bool dispatched_before(const SensorEvent& a, const SensorEvent& b) {

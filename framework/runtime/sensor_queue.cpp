@@ -23,8 +23,8 @@ void SensorQueue::push(SensorEvent* event) {
   slot.imu = event->imu;
   slot.wheels = event->wheels;
   slot.ground_truth = event->ground_truth;
-  // Only the camera queue's slots hold images; another queue's would strand the buffers there.
-  if (sensor_ == Sensor::kCameras) {
+  // Only image queues' slots hold images; another queue's would strand the buffers there.
+  if (carries_images(sensor_)) {
     slot.images.swap(event->images);
   }
   ++size_;

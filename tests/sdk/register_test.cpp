@@ -76,7 +76,7 @@ TEST(Register, BuildsTheDescriptorAndTable) {
   EXPECT_STREQ(d->params[0].enum_values[2], "call");
   const auto* table = static_cast<const avm_segmenter_table*>(d->family_table);
   EXPECT_EQ(table->struct_size, sizeof(avm_segmenter_table));
-  EXPECT_EQ(table->api_minor, 1u);
+  EXPECT_EQ(table->api_minor, static_cast<uint32_t>(AVM_ABI_MINOR));
   EXPECT_EQ(avm_plugin_query_v0(), d);  // built once
 }
 

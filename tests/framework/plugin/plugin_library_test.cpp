@@ -26,7 +26,7 @@ TEST(PluginLibrary, LoadsAGoodPluginAndCopiesItsDescriptor) {
   EXPECT_EQ(info.family, AVM_FAMILY_CAMERA_MODEL);
   EXPECT_EQ(info.name, "test_pinhole");
   EXPECT_EQ(info.version, "1.0.0");
-  EXPECT_EQ(info.api_minor, 1u);
+  EXPECT_EQ(info.api_minor, static_cast<uint32_t>(AVM_ABI_MINOR));
   ASSERT_EQ(info.params.size(), 6u);
   EXPECT_EQ(info.params[0].name, "fx");
   EXPECT_EQ(info.params[0].expectation(), "double in [1, 100000] [px]");
@@ -54,7 +54,7 @@ TEST(PluginLibrary, RefusesATableSmallerThanItsMinorRequires) {
 TEST(PluginLibrary, AcceptsALargerTableOfANewerMinor) {
   auto loaded = load_plugin_library(kDir + "/newer_minor/libtest_newer_minor.so");
   ASSERT_TRUE(std::holds_alternative<PluginLibrary>(loaded)) << std::get<std::string>(loaded);
-  EXPECT_EQ(std::get<PluginLibrary>(loaded).info().api_minor, 2u);
+  EXPECT_EQ(std::get<PluginLibrary>(loaded).info().api_minor, static_cast<uint32_t>(AVM_ABI_MINOR + 1));
 }
 
 TEST(PluginLibrary, RefusesAnUnknownFamily) {

@@ -88,7 +88,7 @@ TEST(TestSensorSource, EmitsEachSensorAtItsRateInterleavedByTime) {
     ++count[sensor_index(e.sensor)];
   }
   // 10 s from t0 = 1 s, both ends included.
-  EXPECT_EQ(count, (std::array<int64_t, kSensorCount>{2001, 501, 101, 101}));
+  EXPECT_EQ(count, (std::array<int64_t, kSensorCount>{2001, 501, 101, 0, 101, 0}));
   EXPECT_TRUE(std::is_sorted(events.begin(), events.end(), dispatched_before))
       << "with no camera delay the source is already in dispatch order";
   for (size_t i = 0; i < events.size(); ++i) {

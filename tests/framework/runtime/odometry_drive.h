@@ -39,12 +39,15 @@ class OdometryConsumer : public EventConsumer {
         fusion_.add_wheels(event.wheels);
         break;
       case Sensor::kCameras:
+      case Sensor::kBev:
         if (gate_->initialized()) {
           predicted.push_back(fusion_.predict(event.stamp_ns));
         }
         break;
       case Sensor::kGroundTruth:
         truth.push_back(event.ground_truth);
+        break;
+      case Sensor::kTruthImages:
         break;
     }
   }

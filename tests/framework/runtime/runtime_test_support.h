@@ -76,6 +76,8 @@ inline std::string serialize(const SensorEvent& e) {
       put(&e.ground_truth, sizeof e.ground_truth);
       break;
     case Sensor::kCameras:
+    case Sensor::kBev:
+    case Sensor::kTruthImages:
       for (const auto& image : e.images) {
         const avm_image_view v = image.view();
         put(&v.stamp_ns, sizeof v.stamp_ns);

@@ -25,7 +25,8 @@ TEST(SensorEvent, FixedOrderNamesAndKinds) {
   for (const Sensor s : kSensorOrder) {
     names.push_back(sensor_name(s));
   }
-  EXPECT_EQ(names, (std::vector<std::string>{"imu", "wheels", "cameras", "ground_truth"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"imu", "wheels", "cameras", "bev", "ground_truth",
+                                             "truth_images"}));
   for (const Sensor s : kSensorOrder) {
     EXPECT_EQ(sensor_from_kind(sensor_kind(s)), s);
   }

@@ -51,7 +51,7 @@ extern "C" {
 #endif
 
 #define AVM_ABI_MAJOR 0
-#define AVM_ABI_MINOR 1
+#define AVM_ABI_MINOR 2
 #define AVM_PLUGIN_QUERY_SYMBOL "avm_plugin_query_v0"
 #define AVM_PLUGIN_QUERY_SYMBOL_PREFIX "avm_plugin_query_v"
 
@@ -233,8 +233,18 @@ typedef enum avm_sensor_kind {
   AVM_SENSOR_CAMERAS = 1u << 0, /* one synchronized set of the rig's camera images */
   AVM_SENSOR_IMU = 1u << 1,
   AVM_SENSOR_WHEELS = 1u << 2,
-  AVM_SENSOR_GROUND_TRUTH = 1u << 3 /* only framework/eval and the run directory read it */
+  AVM_SENSOR_GROUND_TRUTH = 1u << 3, /* only framework/eval and the run directory read it */
+  /* A ready-made bird's-eye view (an AVM unit's output): one BGR8 image in the rig's BEV
+   * geometry. A pipeline given BEV frames skips the stitcher. */
+  AVM_SENSOR_BEV = 1u << 4,
+  /* Ground truth for one BEV frame [API minor 2], three images in this order: the labels
+   * (LABEL8, 255 = ignore), the flare-free BEV (BGR8) and the flare mask (GRAY8, 255 = flare).
+   * Like GROUND_TRUTH, read only by the run directory and framework/eval. */
+  AVM_SENSOR_TRUTH_IMAGES = 1u << 5
 } avm_sensor_kind;
+
+/* The order of a TRUTH_IMAGES event's images. */
+enum { AVM_TRUTH_LABELS = 0, AVM_TRUTH_FLARE_FREE_BEV = 1, AVM_TRUTH_FLARE_MASK = 2 };
 
 /* ---- host services ------------------------------------------------------------------------ */
 
@@ -391,12 +401,26 @@ typedef struct avm_loop_detector_table {
 typedef struct avm_source_event {
   uint32_t kind; /* one avm_sensor_kind bit */
   int64_t stamp_ns;
-  const avm_image_view* images; /* CAMERAS: one per rig camera, rig order */
+  /* CAMERAS: one per rig camera, rig order, each with its own exposure stamp (cameras need not
+   * be exactly synchronous; the event's stamp is the set's trigger stamp). BEV: one image.
+   * TRUTH_IMAGES: three (AVM_TRUTH_*), each stamped with the BEV frame's stamp. */
+  const avm_image_view* images;
   size_t image_count;
   const avm_imu_sample* imu;            /* IMU */
   const avm_wheel_sample* wheels;       /* WHEELS */
   const avm_stamped_pose* ground_truth; /* GROUND_TRUTH: T_world_base */
 } avm_source_event;
+
+/* What a source knows about its data before streaming it [API minor 2]; -1 where unknown. */
+typedef struct avm_source_info {
+  int64_t start_ns; /* first stamp */
+  int64_t end_ns;   /* last stamp */
+  int64_t camera_frames;
+  int64_t bev_frames;
+  int64_t imu_samples;
+  int64_t wheel_samples;
+  int64_t truth_poses;
+} avm_source_info;
 
 typedef struct avm_source_table {
   AVM_TABLE_HEADER;
@@ -404,6 +428,18 @@ typedef struct avm_source_table {
   uint32_t (*provided_sensors)(avm_instance* instance);
   /* AVM_ERROR_END_OF_DATA when exhausted. */
   avm_status (*next)(avm_instance* instance, avm_source_event* out, avm_error* error);
+  /* ---- API minor 2 ---- */
+  /* The rig the data was recorded with, as rig.yaml text (docs/rig.md), or NULL when the source
+   * carries none; valid for the instance's life. For simulated data this is the rig the
+   * pipeline should use (with the dataset's calibration errors), not the rig that rendered. */
+  const char* (*rig_yaml)(avm_instance* instance);
+  avm_status (*info)(avm_instance* instance, avm_source_info* out, avm_error* error);
+  /* Static ground-truth files (vector map, surveyed points, revisits ...), written by the
+   * kernel under the run directory's truth/: how many, and the i-th as a relative path and
+   * bytes, valid for the instance's life. */
+  size_t (*truth_file_count)(avm_instance* instance);
+  avm_status (*truth_file)(avm_instance* instance, size_t index, const char** relative_path,
+                           const uint8_t** data, size_t* size, avm_error* error);
 } avm_source_table;
 
 /* ---- the descriptor ----------------------------------------------------------------------- */
