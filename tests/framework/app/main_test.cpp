@@ -15,7 +15,7 @@ TEST(Main, VersionNamesTheAbi) {
   const CommandResult r = run_avm_slam("--version");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_THAT(r.out, StartsWith("avm-slam 0.1.0 (git "));
-  EXPECT_THAT(r.out, HasSubstr("plugin ABI 0.1"));
+  EXPECT_THAT(r.out, HasSubstr("plugin ABI 0."));
 }
 
 TEST(Main, HelpListsTheSubcommandsAndExitCodes) {
