@@ -13,6 +13,7 @@
 
 #include "avm/sdk/abi.h"
 #include "framework/app/exit_codes.h"
+#include "framework/app/optimize_command.h"
 #include "framework/app/plugins_command.h"
 #include "framework/app/run_command.h"
 
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
   int exit_code = kSuccess;
   add_run_command(app, std::vector<std::string>(argv, argv + argc), &exit_code);
   add_plugins_command(app, &exit_code);
+  add_optimize_command(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -9,3 +9,9 @@ target_compile_definitions(avm_cli_test PRIVATE
   AVM_TEST_PLUGIN_DIR="${AVM_TEST_PLUGIN_DIR}"
   AVM_PLUGIN_OUTPUT_DIR="${AVM_PLUGIN_OUTPUT_DIR}")
 add_dependencies(avm_cli_test avm-slam avm_test_plugins)
+
+# `avm-slam optimize` (framework/app/optimize_command.cpp) on the g2o files of tests/data.
+avm_add_test(avm_optimize_command_test SOURCES optimize_command_test.cpp
+             LIBS nlohmann_json::nlohmann_json LABELS backend)
+target_compile_definitions(avm_optimize_command_test PRIVATE AVM_SLAM_EXE="$<TARGET_FILE:avm-slam>")
+add_dependencies(avm_optimize_command_test avm-slam)
