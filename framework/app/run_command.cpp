@@ -83,10 +83,12 @@ int run(const RunOptions& options) {
   if (!c.rig.file.empty()) {
     std::cout << "; rig: " << rig.file << " (" << rig.rig.cameras.size() << " cameras, BEV "
               << rig.rig.bev.width_px << "x" << rig.rig.bev.height_px << ")";
+  } else if (c.source.enabled()) {
+    std::cout << "; rig: the source's";
   }
   std::cout << "\n";
   const std::vector<std::string> not_built = stages_not_built(c);
-  if (!c.source.enabled() || !c.fusion.enabled()) {
+  if (!c.source.enabled()) {
     std::cout << "avm-slam run: stages not built yet: " << join(not_built) << "\n";
     return kSuccess;
   }
@@ -110,6 +112,8 @@ int run(const RunOptions& options) {
   pipeline::PipelineOptions pipeline_options;
   pipeline_options.source = c.source;
   pipeline_options.fusion = c.fusion;
+  pipeline_options.rig_from_source = c.rig.file.empty();
+  pipeline_options.rig_overrides = c.rig.overrides;
   pipeline_options.init.timeout_s = c.init.timeout_s;
   pipeline_options.reorder.reorder_window_ns =
       static_cast<int64_t>(std::llround(c.runtime.reorder_window_s * 1e9));
@@ -132,13 +136,22 @@ int run(const RunOptions& options) {
   report.timing["run_dir"] = fs::absolute(run.path()).string();
   run.write_json("timing.json", report.timing);
 
-  std::cout << "run directory: " << run.path().string() << "\n"
-            << "frames: " << report.images << " images, " << report.poses << " poses";
+  std::cout << "run directory: " << run.path().string() << "\n";
+  if (!report.rig.empty()) {
+    std::cout << "rig: " << report.rig << "\n";
+  }
+  std::cout << "frames: " << report.images << " images, " << report.poses << " poses";
   if (report.initialized_at_ns) {
     std::cout << " (initialized at t=" << runtime::format_stamp(*report.initialized_at_ns) << " s)";
   }
   std::cout << "; sensors: " << report.counts_summary << "\n";
-  std::cout << "accuracy: " << eval::to_string(eval::evaluate_run_accuracy(run.path())) << "\n";
+  if (c.fusion.enabled()) {
+    std::cout << "accuracy: " << eval::to_string(eval::evaluate_run_accuracy(run.path())) << "\n";
+  } else {
+    std::cout << "accuracy: none yet (no fusion mode configured, so no trajectory to compare; "
+                 "ground truth is in "
+              << (run.path() / "truth").string() << ")\n";
+  }
   std::cout << "avm-slam run: stages not built yet: " << join(not_built) << "\n";
   return kSuccess;
 }

@@ -2,8 +2,12 @@
 // Copyright 2026 The avm-slam Authors
 #include "framework/config/source_file.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
+#include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -108,6 +112,37 @@ std::string resolve_path(const std::string& path, const std::string& base_dir) {
     return p.lexically_normal().generic_string();
   }
   return (fs::path(base_dir) / p).lexically_normal().generic_string();
+}
+
+std::string plugin_readable_path(const std::string& resolved) {
+  if (!is_builtin_path(resolved) || !source_file_exists(resolved)) {
+    return resolved;
+  }
+  const std::string content = read_source_file(resolved);
+  uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a: names the copy by its content
+  for (const unsigned char c : content) {
+    hash = (hash ^ c) * 0x100000001b3ULL;
+  }
+  char name[32];
+  std::snprintf(name, sizeof name, "%016llx", static_cast<unsigned long long>(hash));
+  std::error_code ec;
+  const fs::path dir =
+      fs::temp_directory_path(ec) / ("avm-slam-builtin-" + std::to_string(::getuid())) / name;
+  const fs::path target = dir / fs::path(resolved).filename();
+  if (!fs::exists(target, ec)) {
+    fs::create_directories(dir, ec);
+    const fs::path partial = target.string() + "." + std::to_string(::getpid()) + ".partial";
+    {
+      std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+      out << content;
+      if (!out) {
+        throw std::runtime_error(resolved + ": cannot copy the built-in file to " +
+                                 partial.string());
+      }
+    }
+    fs::rename(partial, target, ec);
+  }
+  return target.string();
 }
 
 }  // namespace avm::config

@@ -33,6 +33,12 @@ std::string directory_of(const std::string& file);
 // returned as they are (normalized).
 std::string resolve_path(const std::string& path, const std::string& base_dir);
 
+// A resolved path as a plugin can open it: a built-in file (e.g.
+// <built-in>/configs/rigs/sim_garage.yaml, named by the built-in configuration) is copied once
+// into a private temporary folder named by its content, since plugins open real files only;
+// any other path is returned as it is.
+std::string plugin_readable_path(const std::string& resolved);
+
 }  // namespace avm::config
 
 #endif  // AVM_FRAMEWORK_CONFIG_SOURCE_FILE_H_

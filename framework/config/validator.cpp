@@ -180,6 +180,14 @@ class Validator {
     return resolve_path(p, base == PathBase::kFile ? context_.base_dir : context_.working_dir);
   }
 
+  // A plugin's file parameter naming a built-in file: a real copy of it (source_file.h).
+  static sdk::ParamValue plugin_readable(sdk::ParamValue v) {
+    if (v.type() == AVM_PARAM_PATH) {
+      return sdk::ParamValue::Path(plugin_readable_path(v.as_string()));
+    }
+    return v;
+  }
+
   sdk::ParamValue resolved(const sdk::ParamValue& v, const Field& f) const {
     if (v.type() == AVM_PARAM_PATH) {
       return sdk::ParamValue::Path(resolve(v.as_string(), f.path_base));
@@ -341,7 +349,7 @@ class Validator {
         }
       }
       if (given == nullptr) {
-        DocNode d = leaf(DocNode(), resolved(spec.default_value, as_field), true);
+        DocNode d = leaf(DocNode(), plugin_readable(resolved(spec.default_value, as_field)), true);
         d.defaulted = true;
         out.entries.push_back(DocEntry{spec.name, Location{}, std::move(d)});
         continue;
@@ -350,8 +358,9 @@ class Validator {
       if (!v) {
         continue;
       }
-      out.entries.push_back(DocEntry{spec.name, given->key_location,
-                                     leaf(given->value, resolved(*v, as_field), true)});
+      out.entries.push_back(
+          DocEntry{spec.name, given->key_location,
+                   leaf(given->value, plugin_readable(resolved(*v, as_field)), true)});
     }
     return out;
   }

@@ -4,4 +4,4 @@
 add_library(avm_pipeline STATIC pipeline.cpp)
 avm_set_warnings(avm_pipeline)
 target_include_directories(avm_pipeline PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(avm_pipeline PUBLIC avm_config avm_plugin avm_runtime avm_io)
+target_link_libraries(avm_pipeline PUBLIC avm_config avm_plugin avm_rig avm_runtime avm_io)

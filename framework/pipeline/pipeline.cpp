@@ -2,12 +2,17 @@
 // Copyright 2026 The avm-slam Authors
 #include "framework/pipeline/pipeline.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include "avm/sdk/sdk.h"
+#include "framework/config/registry_plugin_schemas.h"
 #include "framework/io/stamped_pose.h"
+#include "framework/rig/rig_loader.h"
 #include "framework/runtime/data_clock.h"
 #include "framework/runtime/event_source.h"
 #include "framework/runtime/offline_executor.h"
@@ -29,26 +34,36 @@ io::StampedPose to_stamped_pose(const avm_stamped_pose& p) {
 }
 
 // Routes dispatched events: the gate sees each first; motion samples always reach the fusion
-// mode; a camera frame gets a predicted pose once initialized; ground truth is only recorded.
+// mode; an image frame gets a predicted pose once initialized; ground truth is only recorded.
+// Without a fusion mode (fusion and gate null) the data is only counted and recorded.
 class PipelineConsumer : public runtime::EventConsumer {
  public:
-  PipelineConsumer(const sdk::FusionMode& fusion, runtime::InitializationGate* gate)
+  PipelineConsumer(const sdk::FusionMode* fusion, runtime::InitializationGate* gate)
       : fusion_(fusion), gate_(gate) {}
 
   void consume(const runtime::SensorEvent& event) override {
-    gate_->observe(event);
+    if (gate_ != nullptr) {
+      gate_->observe(event);
+    }
     switch (event.sensor) {
       case runtime::Sensor::kImu:
-        fusion_.add_imu(event.imu);
+        if (fusion_ != nullptr) {
+          fusion_->add_imu(event.imu);
+        }
         break;
       case runtime::Sensor::kWheels:
-        fusion_.add_wheels(event.wheels);
+        if (fusion_ != nullptr) {
+          fusion_->add_wheels(event.wheels);
+        }
         break;
       case runtime::Sensor::kCameras:
       case runtime::Sensor::kBev:
         ++images_;
-        if (gate_->initialized()) {
-          const avm_stamped_pose T_odom_base = fusion_.predict(event.stamp_ns);
+        // A source giving both camera sets and BEV frames gives them at the same stamps: one
+        // pose per image stamp.
+        if (gate_ != nullptr && gate_->initialized() &&
+            (trajectory_.empty() || trajectory_.back().stamp_ns < event.stamp_ns)) {
+          const avm_stamped_pose T_odom_base = fusion_->predict(event.stamp_ns);
           check_pose(T_odom_base, event.stamp_ns);
           trajectory_.push_back(to_stamped_pose(T_odom_base));
         }
@@ -82,7 +97,7 @@ class PipelineConsumer : public runtime::EventConsumer {
     }
   }
 
-  sdk::FusionMode fusion_;
+  const sdk::FusionMode* fusion_;
   runtime::InitializationGate* gate_;
   int64_t images_ = 0;
   std::vector<io::StampedPose> trajectory_;
@@ -100,6 +115,37 @@ json counts_json(const runtime::RunCounts& counts) {
                                     {"dropped_late", c.dropped_late}};
   }
   return out;
+}
+
+// The source's rig, validated like a rig file, into the run directory; "<where> (summary)".
+std::string write_source_rig(const plugin::PluginRegistry& registry, const PipelineOptions& options,
+                             const sdk::Source& source, const io::RunDirectory& run) {
+  const std::string text = source.rig_yaml();
+  if (text.empty()) {
+    throw sdk::invalid_argument("the configuration names no rig file (rig.file) and source '" +
+                                options.source.plugin + "' carries no rig");
+  }
+  const config::RegistryPluginSchemas schemas(registry);
+  const rig::LoadedRig loaded = rig::load_rig_text(
+      text, "<source " + options.source.plugin + ">/rig.yaml", options.rig_overrides, &schemas);
+  run.write_text("rig.yaml", rig::print_rig(loaded));
+  return loaded.file + " (" + std::to_string(loaded.rig.cameras.size()) + " cameras, BEV " +
+         std::to_string(loaded.rig.bev.width_px) + "x" + std::to_string(loaded.rig.bev.height_px) +
+         ")";
+}
+
+// The source's static ground truth, verbatim under truth/.
+void write_truth_files(const sdk::Source& source, const io::RunDirectory& run) {
+  for (const sdk::Source::TruthFileView& file : source.truth_files()) {
+    const std::filesystem::path path(file.relative_path);
+    if (path.empty() || path.is_absolute() ||
+        std::find(path.begin(), path.end(), "..") != path.end()) {
+      throw sdk::invalid_argument("source truth file '" + file.relative_path +
+                                  "': not a relative path inside truth/");
+    }
+    run.write_text("truth/" + file.relative_path,
+                   std::string(reinterpret_cast<const char*>(file.data), file.size));
+  }
 }
 
 plugin::InstanceOptions instance_options(const std::string& slot, const PipelineOptions& options,
@@ -126,17 +172,25 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
   const plugin::PluginInstance source =
       registry.create(AVM_FAMILY_SOURCE, options.source.plugin, options.source.params,
                       instance_options("source", options, clock));
-  const plugin::PluginInstance fusion =
-      registry.create(AVM_FAMILY_FUSION_MODE, options.fusion.plugin, options.fusion.params,
-                      instance_options("fusion", options, clock));
-  const auto fusion_client = fusion.client<sdk::FusionMode, avm_fusion_mode_table>();
-  runtime::InitializationGate gate(options.fusion.plugin, fusion_client.required_sensors(),
-                                   options.init);
-  summary["initialization"]["required"] =
-      runtime::sensor_mask_names(fusion_client.required_sensors());
-  PipelineConsumer consumer(fusion_client, &gate);
-  const runtime::EventSource events =
-      runtime::sdk_event_source(source.client<sdk::Source, avm_source_table>());
+  const auto source_client = source.client<sdk::Source, avm_source_table>();
+  if (options.rig_from_source) {
+    report.rig = write_source_rig(registry, options, source_client, run);
+  }
+  write_truth_files(source_client, run);
+
+  std::optional<plugin::PluginInstance> fusion;
+  std::optional<sdk::FusionMode> fusion_client;
+  std::optional<runtime::InitializationGate> gate;
+  if (options.fusion.enabled()) {
+    fusion = registry.create(AVM_FAMILY_FUSION_MODE, options.fusion.plugin, options.fusion.params,
+                             instance_options("fusion", options, clock));
+    fusion_client = fusion->client<sdk::FusionMode, avm_fusion_mode_table>();
+    gate.emplace(options.fusion.plugin, fusion_client->required_sensors(), options.init);
+    summary["initialization"]["required"] =
+        runtime::sensor_mask_names(fusion_client->required_sensors());
+  }
+  PipelineConsumer consumer(fusion_client ? &*fusion_client : nullptr, gate ? &*gate : nullptr);
+  const runtime::EventSource events = runtime::sdk_event_source(source_client);
 
   runtime::RunSummary executed;
   json execution;
@@ -153,7 +207,9 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
     } else {
       executed = runtime::OfflineExecutor(options.reorder, &clock).run(events, consumer);
     }
-    gate.finish();
+    if (gate) {
+      gate->finish();
+    }
   } catch (const std::exception& e) {
     summary["status"] = "failed";
     summary["error"] = e.what();
@@ -164,13 +220,15 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
 
   report.images = consumer.images();
   report.poses = static_cast<int64_t>(consumer.trajectory().size());
-  report.initialized_at_ns = gate.initialized_at_ns();
+  report.initialized_at_ns = gate ? gate->initialized_at_ns() : std::nullopt;
   report.truth_poses = static_cast<int64_t>(consumer.truth().size());
   report.counts_summary = executed.counts.summary();
 
-  run.write_trajectory("trajectory.tum", consumer.trajectory(),
-                       {"T_odom_base of base_link at each camera frame (fusion-mode prediction)",
-                        "stamp tx ty tz qx qy qz qw"});
+  if (fusion) {
+    run.write_trajectory("trajectory.tum", consumer.trajectory(),
+                         {"T_odom_base of base_link at each image frame (fusion-mode prediction)",
+                          "stamp tx ty tz qx qy qz qw"});
+  }
   if (!consumer.truth().empty()) {
     run.write_trajectory("truth/trajectory.tum", consumer.truth(),
                          {"T_world_base ground truth from the source; read only by framework/eval",
@@ -195,7 +253,7 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
   execution["threads"] = options.threads;
   execution["mode"] = options.real_time ? "real_time" : "offline";
   execution["source_library"] = source.library().path();
-  execution["fusion_library"] = fusion.library().path();
+  execution["fusion_library"] = fusion ? fusion->library().path() : "";
   report.timing = std::move(execution);
   return report;
 }

@@ -7,9 +7,11 @@
 // mode's predicted T_odom_base. The front-end perception, matching and the back-end join here
 // as their stages land; until then the run records which stages are not built.
 //
-// Outputs (docs/run-output.md): trajectory.tum, truth/trajectory.tum when the source streams
-// ground truth (written here, read only by framework/eval), summary.json. The caller writes
-// manifest.json, config.yaml, rig.yaml and timing.json (from RunReport::timing).
+// Outputs (docs/run-output.md): trajectory.tum (when a fusion mode is configured),
+// truth/trajectory.tum when the source streams ground truth and the source's static truth files
+// under truth/ (written here, read only by framework/eval), summary.json, and rig.yaml when the
+// rig comes from the source. The caller writes manifest.json, config.yaml, rig.yaml (from a rig
+// file) and timing.json (from RunReport::timing).
 //
 // Deterministic offline: every file but timing.json depends only on the configuration and the
 // source's data, not on the thread count or the machine.
@@ -23,6 +25,7 @@
 #include <vector>
 
 #include "framework/config/config.h"
+#include "framework/config/override.h"
 #include "framework/io/run_directory.h"
 #include "framework/plugin/plugin_registry.h"
 #include "framework/runtime/initialization_gate.h"
@@ -34,7 +37,12 @@ using config::PluginSlot;
 
 struct PipelineOptions {
   PluginSlot source;
-  PluginSlot fusion;
+  PluginSlot fusion;  // plugin "" = no fusion stage yet: the run streams and records the data
+  // The configuration names no rig file: the rig comes from the source (its rig.yaml text),
+  // with these overrides, is validated and written to the run directory. A source without a
+  // rig is then an error.
+  bool rig_from_source = false;
+  std::vector<config::Override> rig_overrides;
   runtime::InitializationOptions init;
   runtime::ReorderOptions reorder;
   bool real_time = false;       // replay paced to the wall clock instead of as fast as possible
@@ -47,6 +55,7 @@ struct PipelineOptions {
 
 // What the run did; the same facts summary.json holds.
 struct RunReport {
+  std::string rig;  // "<where> (4 cameras, BEV 1354x1632)" when the rig came from the source
   int64_t images = 0;
   int64_t poses = 0;  // poses in trajectory.tum
   std::optional<int64_t> initialized_at_ns;

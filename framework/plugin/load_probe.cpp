@@ -66,8 +66,9 @@ void probe_in_child(const std::string& path, const ProbeOptions& options, int fd
   } else {
     write_all(fd, "L");
     answer = "O";
-    if (options.create_with_defaults) {
-      const auto& library = std::get<PluginLibrary>(loaded);
+    const auto& library = std::get<PluginLibrary>(loaded);
+    // A plugin that needs a file (a dataset folder, a rig) cannot be created with defaults.
+    if (options.create_with_defaults && required_path_parameter(library.info()).empty()) {
       avm_param_set no_params{};
       avm_create_args args{};
       args.struct_size = sizeof args;

@@ -126,6 +126,15 @@ size_t required_table_size(avm_family family, uint32_t api_minor) {
   return 0;
 }
 
+std::string required_path_parameter(const PluginInfo& info) {
+  for (const auto& spec : info.params) {
+    if (spec.type() == AVM_PARAM_PATH && spec.default_value.as_string().empty()) {
+      return spec.name;
+    }
+  }
+  return "";
+}
+
 std::variant<PluginLibrary, std::string> load_plugin_library(const std::string& path) {
   if (const std::string problem = elf_shared_object_problem(path); !problem.empty()) {
     return "not a shared object for this machine (" + problem + ")";

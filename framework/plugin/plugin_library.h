@@ -53,6 +53,10 @@ class PluginLibrary {
   PluginInfo info_;
 };
 
+// The first file-path parameter without a default (a plugin that needs it cannot be created
+// with defaults, e.g. a dataset reader's folder), or "" when every parameter has a default.
+std::string required_path_parameter(const PluginInfo& info);
+
 // Loads `path` with RTLD_NOW | RTLD_LOCAL through Boost.DLL and checks it: ELF for this
 // machine, the query symbol of this host's ABI major, the descriptor and family table sizes
 // against their declared minors, a known family, a usable name. Returns the library, or the

@@ -90,6 +90,8 @@ avm_status create_directly(const plugin::PluginLibrary& library, const sdk::Para
   return status;
 }
 
+// The first parameter the plugin cannot run without: a path whose default is empty (e.g. the
+// `dataset` source's folder). Such a plugin has no meaningful default instance.
 class Conformance : public ::testing::TestWithParam<PluginCase> {
  protected:
   const plugin::PluginLibrary& library() const {
@@ -100,6 +102,10 @@ class Conformance : public ::testing::TestWithParam<PluginCase> {
 };
 
 TEST_P(Conformance, CreatesWithDefaultParameters) {
+  if (const std::string required = plugin::required_path_parameter(library().info());
+      !required.empty()) {
+    GTEST_SKIP() << "needs the path parameter '" << required << "', which has no default";
+  }
   EXPECT_NO_THROW(registry().create(GetParam().family, GetParam().name, {}));
 }
 
@@ -127,6 +133,10 @@ TEST_P(Conformance, RejectsBadParametersNamingThem) {
 }
 
 TEST_P(Conformance, IdenticalInputGivesIdenticalOutput) {
+  if (const std::string required = plugin::required_path_parameter(library().info());
+      !required.empty()) {
+    GTEST_SKIP() << "needs the path parameter '" << required << "', which has no default";
+  }
   const plugin::PluginInstance a = registry().create(GetParam().family, GetParam().name, {});
   const plugin::PluginInstance b = registry().create(GetParam().family, GetParam().name, {});
   const auto first = exercise(a);

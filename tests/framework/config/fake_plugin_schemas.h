@@ -33,7 +33,11 @@ class FakePluginSchemas final : public PluginSchemas {
     add(AVM_FAMILY_SOURCE, "garage_sim",
         {ParamSpec::Double("duration_s", 60.0, "s", "simulated time").range(0.1, 3600.0),
          ParamSpec::Path("map_file", "garage_map.yaml", "garage layout"),
-         ParamSpec::StringList("sensors", {"cameras", "imu", "wheels"}, "what to simulate")});
+         ParamSpec::StringList("sensors", {"cameras", "imu", "wheels"}, "what to simulate"),
+         // What configs/default.yaml sets.
+         ParamSpec::Path("rig", "", "true rig"), ParamSpec::Int("seed", 1, "", "seed"),
+         ParamSpec::StringList("streams", {"bev"}, "streams"),
+         ParamSpec::Double("target_length_m", 300.0, "m", "route length")});
     add(AVM_FAMILY_FUSION_MODE, "imu_wheel",
         {ParamSpec::Double("gyro_noise", 0.001, "rad/s", "gyro noise density").range(0.0, 1.0),
          ParamSpec::Bool("use_wheels", true, "fuse wheel odometry")});
