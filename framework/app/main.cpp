@@ -16,6 +16,7 @@
 #include "framework/app/optimize_command.h"
 #include "framework/app/plugins_command.h"
 #include "framework/app/run_command.h"
+#include "framework/app/simulate_command.h"
 
 int main(int argc, char** argv) {
   using namespace avm::app;
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   add_run_command(app, std::vector<std::string>(argv, argv + argc), &exit_code);
   add_plugins_command(app, &exit_code);
   add_optimize_command(app, &exit_code);
+  add_simulate_command(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

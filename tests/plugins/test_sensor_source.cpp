@@ -20,13 +20,24 @@
 // source with processing latency would; duplicate_stamp_every = N > 0 emits every N-th IMU
 // and wheel sample twice with the same stamp. Stamps are integer nanoseconds: first +
 // k·round(1e9 / rate), up to and including t0 + duration.
+//
+// API minor 2 extras (test_source_payloads.h), all off by default: `bev` emits a BGR8 BEV frame
+// of bev_width × bev_height at each camera stamp, right after the camera set; `truth_images`
+// the three truth images of that frame after its ground truth; `truth_rate_hz` > 0 adds
+// ground-truth poses at that rate between the camera stamps (a stamp that is also a camera
+// stamp is emitted once, with the camera set); `camera_stagger_us` stamps camera k's exposure
+// k × this after the trigger (the event keeps the trigger stamp); `rig` returns a rig.yaml of
+// the configured cameras and BEV; `truth_files` returns two static truth files. source_info()
+// gives the counts and the span of the configured drive.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "avm/sdk/sdk.h"
+#include "test_source_payloads.h"
 
 namespace {
 
@@ -63,7 +74,10 @@ class TestSensorSource final : public avm::sdk::SourcePlugin {
                 avm::sdk::Image(static_cast<int32_t>(params().get_int("image_width")),
                                 static_cast<int32_t>(params().get_int("image_height")),
                                 AVM_PIXEL_GRAY8)),
-        views_(images_.size()) {
+        views_(images_.size()),
+        stagger_ns_(std::llround(params().get_double("camera_stagger_us") * 1e3)),
+        provide_bev_(params().get_bool("bev")),
+        provide_truth_images_(params().get_bool("truth_images")) {
     const int64_t end_ns = t0_ns_ + to_ns(params().get_double("duration_s"));
     const auto schedule = [&](bool enabled, const char* start, const char* rate) {
       Schedule s;
@@ -78,6 +92,27 @@ class TestSensorSource final : public avm::sdk::SourcePlugin {
         schedule(params().get_bool("provide_wheels"), "wheels_start_s", "wheel_rate_hz");
     streams_[kCameras] = schedule(true, nullptr, "camera_rate_hz");
     streams_[kCameras].emit_delay_ns = to_ns(params().get_double("camera_delay_s"));
+    const double truth_rate = params().get_double("truth_rate_hz");
+    streams_[kTruth] = schedule(truth_rate > 0.0, nullptr, "camera_rate_hz");
+    if (truth_rate > 0.0) {
+      streams_[kTruth].period_ns = std::max<int64_t>(1, std::llround(1e9 / truth_rate));
+    }
+    const auto bev_width = static_cast<int32_t>(params().get_int("bev_width"));
+    const auto bev_height = static_cast<int32_t>(params().get_int("bev_height"));
+    if (provide_bev_ || provide_truth_images_) {
+      bev_.reset(bev_width, bev_height, AVM_PIXEL_BGR8);
+      labels_.reset(bev_width, bev_height, AVM_PIXEL_LABEL8);
+      flare_free_.reset(bev_width, bev_height, AVM_PIXEL_BGR8);
+      flare_mask_.reset(bev_width, bev_height, AVM_PIXEL_GRAY8);
+    }
+    if (params().get_bool("rig")) {
+      rig_ = avm::test_source::rig_yaml(params().get_int("camera_count"),
+                                        params().get_int("image_width"),
+                                        params().get_int("image_height"), bev_width, bev_height);
+    }
+    if (params().get_bool("truth_files")) {
+      truth_files_ = avm::test_source::truth_files();
+    }
   }
 
   static avm::sdk::PluginInfo info() {
@@ -111,11 +146,29 @@ class TestSensorSource final : public avm::sdk::SourcePlugin {
              .range(0.0, 10.0),
          ParamSpec::Int("duplicate_stamp_every", 0, "",
                         "emit every N-th IMU and wheel sample twice (0 = never)")
-             .range(0, 1'000'000)}};
+             .range(0, 1'000'000),
+         ParamSpec::Bool("bev", false, "emit a BGR8 BEV frame at each camera stamp"),
+         ParamSpec::Int("bev_width", 24, "px", "BEV width").range(16, 256),
+         ParamSpec::Int("bev_height", 20, "px", "BEV height").range(16, 256),
+         ParamSpec::Bool("truth_images", false, "emit truth images at each camera stamp"),
+         ParamSpec::Double("truth_rate_hz", 0.0, "Hz",
+                           "extra ground-truth poses at this rate (0 = camera stamps only)")
+             .range(0.0, 2000.0),
+         ParamSpec::Double("camera_stagger_us", 0.0, "us",
+                           "camera k's exposure stamp is k times this after the trigger")
+             .range(0.0, 10000.0),
+         ParamSpec::Bool("rig", false, "give a rig.yaml of the configured cameras"),
+         ParamSpec::Bool("truth_files", false, "give two static truth files")}};
   }
 
   uint32_t provided_sensors() const override {
     uint32_t mask = AVM_SENSOR_CAMERAS | AVM_SENSOR_GROUND_TRUTH;
+    if (provide_bev_) {
+      mask |= AVM_SENSOR_BEV;
+    }
+    if (provide_truth_images_) {
+      mask |= AVM_SENSOR_TRUTH_IMAGES;
+    }
     if (streams_[kImu].enabled) {
       mask |= AVM_SENSOR_IMU;
     }
@@ -125,13 +178,42 @@ class TestSensorSource final : public avm::sdk::SourcePlugin {
     return mask;
   }
 
+  const std::string& rig_yaml() const override { return rig_; }
+  const std::vector<TruthFile>& truth_files() const override { return truth_files_; }
+
+  avm_source_info source_info() const override {
+    avm_source_info info{};
+    const Schedule& cameras = streams_[kCameras];
+    info.start_ns = cameras.next_ns;
+    info.end_ns = cameras.next_ns;
+    const auto count = [&info](const Schedule& s) -> int64_t {
+      if (!s.enabled || s.next_ns > s.end_ns) {
+        return 0;
+      }
+      const int64_t n = (s.end_ns - s.next_ns) / s.period_ns + 1;
+      info.start_ns = std::min(info.start_ns, s.next_ns);
+      info.end_ns = std::max(info.end_ns, s.next_ns + (n - 1) * s.period_ns);
+      return n;
+    };
+    const auto with_duplicates = [this](int64_t n) {
+      return n + (duplicate_every_ > 0 ? n / duplicate_every_ : 0);
+    };
+    info.camera_frames = count(cameras);
+    info.bev_frames = provide_bev_ ? info.camera_frames : 0;
+    info.imu_samples = with_duplicates(count(streams_[kImu]));
+    info.wheel_samples = with_duplicates(count(streams_[kWheels]));
+    info.truth_poses = info.camera_frames;
+    const Schedule& truth = streams_[kTruth];
+    for (int64_t n = count(truth), j = 0; j < n; ++j) {
+      info.truth_poses += on_camera_stamp(truth.next_ns + j * truth.period_ns) ? 0 : 1;
+    }
+    return info;
+  }
+
   bool next(avm_source_event* event) override {
     *event = avm_source_event{};
-    if (pending_truth_) {
-      pending_truth_ = false;
-      event->kind = AVM_SENSOR_GROUND_TRUTH;
-      event->stamp_ns = truth_.stamp_ns;
-      event->ground_truth = &truth_;
+    if (pending_ < pending_count_) {
+      fill_pending(pending_order_[pending_++], event);
       return true;
     }
     if (pending_duplicate_ >= 0) {
@@ -157,6 +239,14 @@ class TestSensorSource final : public avm::sdk::SourcePlugin {
       fill_cameras(stamp_ns, stream.emitted - 1, event);
       return true;
     }
+    if (chosen == kTruth) {
+      if (on_camera_stamp(stamp_ns)) {
+        return next(event);  // the camera set brings this pose
+      }
+      truth_ = truth_at(stamp_ns);
+      fill_pending(kTruth, event);
+      return true;
+    }
     if (chosen == kImu) {
       imu_ = imu_sample(stamp_ns);
     } else {
@@ -170,7 +260,38 @@ class TestSensorSource final : public avm::sdk::SourcePlugin {
   }
 
  private:
-  enum Stream { kImu = 0, kWheels = 1, kCameras = 2, kStreamCount = 3 };
+  // kTruth: the extra ground-truth stream; kBevFrame and kTruthImages only ever pend.
+  enum Stream {
+    kImu = 0,
+    kWheels = 1,
+    kCameras = 2,
+    kTruth = 3,
+    kStreamCount = 4,
+    kBevFrame = 5,
+    kTruthImages = 6
+  };
+
+  bool on_camera_stamp(int64_t stamp_ns) const {
+    const Schedule& c = streams_[kCameras];
+    const int64_t first = c.next_ns - c.emitted * c.period_ns;
+    return stamp_ns >= first && stamp_ns <= c.end_ns && (stamp_ns - first) % c.period_ns == 0;
+  }
+
+  void fill_pending(int what, avm_source_event* event) const {
+    event->stamp_ns = truth_.stamp_ns;
+    if (what == kTruth) {
+      event->kind = AVM_SENSOR_GROUND_TRUTH;
+      event->ground_truth = &truth_;
+    } else if (what == kBevFrame) {
+      event->kind = AVM_SENSOR_BEV;
+      event->images = &bev_view_;
+      event->image_count = 1;
+    } else {
+      event->kind = AVM_SENSOR_TRUTH_IMAGES;
+      event->images = truth_views_.data();
+      event->image_count = truth_views_.size();
+    }
+  }
 
   double elapsed_s(int64_t stamp_ns) const { return 1e-9 * static_cast<double>(stamp_ns - t0_ns_); }
 
@@ -235,7 +356,7 @@ class TestSensorSource final : public avm::sdk::SourcePlugin {
   void fill_cameras(int64_t stamp_ns, int64_t frame, avm_source_event* event) {
     for (size_t k = 0; k < images_.size(); ++k) {
       avm::sdk::Image& image = images_[k];
-      image.set_stamp_ns(stamp_ns);
+      image.set_stamp_ns(stamp_ns + static_cast<int64_t>(k) * stagger_ns_);
       for (int32_t r = 0; r < image.height(); ++r) {
         for (int32_t c = 0; c < image.width(); ++c) {
           image.row(r)[c] = static_cast<uint8_t>(
@@ -245,11 +366,33 @@ class TestSensorSource final : public avm::sdk::SourcePlugin {
       views_[k] = image.view();
     }
     truth_ = truth_at(stamp_ns);
-    pending_truth_ = true;
+    pending_ = 0;
+    pending_count_ = 0;
+    if (provide_bev_ || provide_truth_images_) {
+      avm::test_source::fill_bev(frame, &bev_);
+      bev_.set_stamp_ns(stamp_ns);
+      bev_view_ = bev_.view();
+    }
+    if (provide_bev_) {
+      pending_order_[pending_count_++] = kBevFrame;
+    }
+    pending_order_[pending_count_++] = kTruth;
+    if (provide_truth_images_) {
+      avm::test_source::fill_truth(frame, bev_, &labels_, &flare_free_, &flare_mask_);
+      stamp_truth_images(stamp_ns);
+      pending_order_[pending_count_++] = kTruthImages;
+    }
     event->kind = AVM_SENSOR_CAMERAS;
     event->stamp_ns = stamp_ns;
     event->images = views_.data();
     event->image_count = views_.size();
+  }
+
+  void stamp_truth_images(int64_t stamp_ns) {
+    labels_.set_stamp_ns(stamp_ns);
+    flare_free_.set_stamp_ns(stamp_ns);
+    flare_mask_.set_stamp_ns(stamp_ns);
+    truth_views_ = {labels_.view(), flare_free_.view(), flare_mask_.view()};
   }
 
   int64_t t0_ns_;
@@ -262,8 +405,18 @@ class TestSensorSource final : public avm::sdk::SourcePlugin {
   avm_imu_sample imu_{};
   avm_wheel_sample wheels_{};
   avm_stamped_pose truth_{};
-  bool pending_truth_ = false;
   int pending_duplicate_ = -1;
+  // What follows a camera set at its stamp, in dispatch order: bev, ground truth, truth images.
+  std::array<int, 3> pending_order_{};
+  int pending_count_ = 0;
+  int pending_ = 0;
+  int64_t stagger_ns_;
+  bool provide_bev_, provide_truth_images_;
+  avm::sdk::Image bev_, labels_, flare_free_, flare_mask_;
+  avm_image_view bev_view_{};
+  std::array<avm_image_view, 3> truth_views_{};
+  std::string rig_;
+  std::vector<TruthFile> truth_files_;
 };
 
 }  // namespace

@@ -143,7 +143,8 @@ TEST(RunCommand, ConfigurationErrorsListEveryProblemAndExitTwo) {
                        "yaw_rate_rps, imu_rate_hz, wheel_rate_hz, camera_rate_hz, "
                        "camera_count, image_width, image_height, wheel_radius_m, track_m, "
                        "wheelbase_m, ticks_per_rev, provide_imu, provide_wheels, imu_start_s, "
-                       "wheels_start_s, camera_delay_s, duplicate_stamp_every\n" +
+                       "wheels_start_s, camera_delay_s, duplicate_stamp_every, bev, bev_width, "
+                       "bev_height, truth_images, truth_rate_hz, camera_stagger_us, rig, truth_files\n" +
                        config +
                        ":5:51: fusion.params.mode: expected enum {wheel, imu, imu_wheel}, "
                        "got \"sideways\"\n" +
