@@ -26,6 +26,7 @@
 
 #include "avm/sdk/sdk.h"
 #include "framework/plugin/plugin_registry.h"
+#include "tests/support/build_tree_registry.h"
 
 namespace {
 
@@ -39,15 +40,7 @@ constexpr double kPi = 3.14159265358979323846;
 // out, toward the horizon, pixel coordinates grow without bound and errors are relative.
 constexpr double kNearImagePx = 6400.0;
 
-const avm::plugin::PluginRegistry& registry() {
-  static const avm::plugin::PluginRegistry instance = [] {
-    avm::plugin::DiscoveryOptions o;
-    o.plugin_dirs = {AVM_PLUGIN_OUTPUT_DIR};
-    o.use_environment = o.use_executable_dir = o.use_install_prefix = false;
-    return avm::plugin::PluginRegistry::discover(o);
-  }();
-  return instance;
-}
+const avm::plugin::PluginRegistry& registry() { return avm::testing::build_tree_registry(); }
 
 // Intrinsics in cv::omnidir's terms: K = [[gamma1, 0, u0], [0, gamma2, v0], [0, 0, 1]] [px],
 // D = (k1, k2, p1, p2) and xi.

@@ -16,6 +16,7 @@
 
 #include "avm/sdk/sdk.h"
 #include "framework/plugin/plugin_registry.h"
+#include "tests/support/build_tree_registry.h"
 
 namespace {
 
@@ -26,15 +27,7 @@ using avm::sdk::Vec3;
 
 constexpr double kPi = 3.14159265358979323846;
 
-const avm::plugin::PluginRegistry& registry() {
-  static const avm::plugin::PluginRegistry instance = [] {
-    avm::plugin::DiscoveryOptions o;
-    o.plugin_dirs = {AVM_PLUGIN_OUTPUT_DIR};
-    o.use_environment = o.use_executable_dir = o.use_install_prefix = false;
-    return avm::plugin::PluginRegistry::discover(o);
-  }();
-  return instance;
-}
+const avm::plugin::PluginRegistry& registry() { return avm::testing::build_tree_registry(); }
 
 // Intrinsics in OpenCV's terms: K = [[fx, 0, cx], [0, fy, cy], [0, 0, 1]] [px] and
 // distCoeffs = (k1, k2, p1, p2, k3).
