@@ -14,12 +14,18 @@ seed: 1                    # all randomness is keyed by (seed, stream, frame, in
 plugin_dirs: []            # plugin folders searched after --plugin-dir, before AVM_PLUGIN_PATH
 
 rig:
-  file: rigs/sim_garage.yaml   # the vehicle's cameras, IMU, wheels and BEV geometry
-  overrides: {}                # single rig keys for this run, e.g. cameras.front.params.fx: 401.0
+  file: ""                 # the vehicle's cameras, IMU, wheels and BEV geometry; "" = the
+                           # source's (a dataset's rig.yaml; the simulator's, with its
+                           # calibration errors)
+  overrides: {}            # single rig keys for this run, e.g. cameras.front.params.fx: 401.0
 
-source:                    # where sensor data comes from
-  plugin: ""               # garage_sim (the garage simulator) once built
-  params: {}
+source:                    # where sensor data comes from: garage_sim | dataset
+  plugin: garage_sim       # the garage simulator (docs/simulator.md)
+  params:
+    rig: rigs/sim_garage.yaml   # the TRUE rig that renders; the pipeline gets it with errors
+    seed: 1                # the garage, the drive and every noise
+    streams: [bev, imu, wheels, ground_truth, truth_images]   # the AVM's BEV, not fisheyes
+    target_length_m: 300   # [m] the demo drive, with a revisit after a long detour
 
 init:
   timeout_s: 5.0           # [s] data time after the first image for every required sensor

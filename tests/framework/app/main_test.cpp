@@ -44,7 +44,10 @@ TEST(Main, UsageErrorsExitWithTwo) {
 }
 
 TEST(Main, RunSaysWhichStagesAreNotBuilt) {
-  const CommandResult r = run_avm_slam("run");
+  // The built-in demo, cut to its first second of data.
+  const CommandResult r = run_avm_slam(
+      "run --run-dir " + ::testing::TempDir() + "main_test_run" +
+      " --set source.params.max_duration_s=1 --set source.params.difficulty_report=false");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("stages not built yet: "));
 }

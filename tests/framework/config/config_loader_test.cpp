@@ -201,7 +201,7 @@ TEST(ConfigLoader, PluginParametersAreTypedByTheirSchema) {
   const Config c = load_config(fixture("full.yaml"), {}, &schemas).config;
   // `duration_s: 2` is a double parameter: 2 becomes 2.0; defaults are filled in declared order.
   const sdk::ParamSet& source = c.source.params;
-  ASSERT_EQ(source.size(), 3u);
+  ASSERT_EQ(source.size(), 7u);
   EXPECT_EQ(source.name(0), "duration_s");
   EXPECT_EQ(source.value(0).type(), AVM_PARAM_DOUBLE);
   EXPECT_EQ(source.value(0).as_double(), 2.0);
@@ -306,11 +306,21 @@ TEST(ConfigLoader, BuiltInDefaultLoadsAndValidates) {
   const FakePluginSchemas schemas;
   const LoadedConfig c = load_config("", {}, &schemas);
   EXPECT_EQ(c.file, "<built-in>/configs/default.yaml");
-  EXPECT_EQ(c.config.rig.file, "<built-in>/configs/rigs/sim_garage.yaml");
-  EXPECT_TRUE(source_file_exists(c.config.rig.file));
-  // The file states exactly the code's defaults.
+  // The rig is the simulator's (with its calibration errors); it renders with the built-in rig,
+  // handed to the plugin as a real file.
+  EXPECT_EQ(c.config.rig.file, "");
+  EXPECT_EQ(c.config.source.plugin, "garage_sim");
+  std::string rig;
+  for (size_t i = 0; i < c.config.source.params.size(); ++i) {
+    if (c.config.source.params.name(i) == "rig") {
+      rig = c.config.source.params.value(i).as_string();
+    }
+  }
+  EXPECT_NE(rig.find("sim_garage.yaml"), std::string::npos);
+  EXPECT_EQ(read_source_file(rig), read_source_file("<built-in>/configs/rigs/sim_garage.yaml"));
+  // Apart from its source, the file states exactly the code's defaults.
   Config expected;
-  expected.rig.file = c.config.rig.file;
+  expected.source = c.config.source;
   expected.output.run_dir = (std::filesystem::current_path() / "runs/latest").string();
   EXPECT_TRUE(c.config == expected);
 }

@@ -300,7 +300,10 @@ TEST(RigLoader, TheSimulatedGarageRigIsATypicalCar) {
 TEST(RigLoader, TheBuiltInDefaultConfigurationsRigLoads) {
   const FakePluginSchemas schemas;
   const config::LoadedConfig c = config::load_config("", {}, &schemas);
-  EXPECT_EQ(load_rig(c.config.rig.file, c.config.rig.overrides, &schemas).rig.cameras.size(), 4u);
+  // The default takes its rig from the simulator, which renders with the built-in rig.
+  EXPECT_EQ(load_rig("<built-in>/configs/rigs/sim_garage.yaml", c.config.rig.overrides, &schemas)
+                .rig.cameras.size(),
+            4u);
 }
 
 }  // namespace

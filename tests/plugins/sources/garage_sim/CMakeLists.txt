@@ -15,5 +15,9 @@ foreach(_test IN LISTS _sim_tests)
                TIMEOUT 600)
   target_compile_definitions(garage_sim_${_name} PRIVATE
     AVM_PLUGIN_OUTPUT_DIR="${AVM_PLUGIN_OUTPUT_DIR}")
-  add_dependencies(garage_sim_${_name} kannala_brandt)
+  add_dependencies(garage_sim_${_name} kannala_brandt garage_sim)
 endforeach()
+# The dataset test runs `avm-slam simulate`.
+target_compile_definitions(garage_sim_garage_sim_dataset_test PRIVATE
+  AVM_SLAM_EXE="$<TARGET_FILE:avm-slam>")
+add_dependencies(garage_sim_garage_sim_dataset_test avm-slam dataset)
