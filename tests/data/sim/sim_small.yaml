@@ -2,7 +2,7 @@
 # Copyright 2026 The avm-slam Authors
 #
 # The simulator's small configuration for tests: an 80 x 50 m garage, the test rig at reduced
-# resolution (sim_garage_small_rig.yaml: 640 x 480 fisheyes, a 677 x 816 BEV), every stream,
+# resolution (sim_garage_small_rig.yaml: 320 x 240 fisheyes, a 677 x 816 BEV), every stream,
 # and 6 s of the drive (3 s standing still, then moving). Keys: docs/simulator.md.
 config_version: 1
 seed: 3
