@@ -338,7 +338,7 @@ void add_simulate_command(CLI::App& app, int* exit_code) {
       "sizes; the command refuses when it exceeds the free disk space (--max-frames lowers "
       "it). dataset.yaml is written last: a folder with dataset.incomplete is half-written.\n"
       "Read it back with the source plugin `dataset`: "
-      "--set source.plugin=dataset --set source.params.path=DIR.\n"
+      "avm-slam run --config configs/dataset.yaml --set source.params.path=DIR.\n"
       "Exit codes: 0 success, 1 runtime failure (source error, too little disk space), 2 usage "
       "or configuration error (including an --out that holds other files).");
   cmd->callback([o, exit_code] { *exit_code = run_simulate_command(*o); });

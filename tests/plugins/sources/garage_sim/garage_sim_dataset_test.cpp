@@ -3,7 +3,7 @@
 //
 // `avm-slam simulate` on the garage simulator's small configuration
 // (tests/data/sim/sim_small.yaml): the dataset is byte-identical for one and two threads, and
-// the `dataset` source reads it back into the same event stream the simulator gave.
+// configs/dataset.yaml reads it back through the `dataset` source.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -61,6 +61,19 @@ TEST(GarageSimDataset, SameSeedSameFilesForOneAndTwoThreads) {
   }
   EXPECT_TRUE(a.count("truth/vector_map.json"));
   EXPECT_TRUE(a.count("preview.png"));
+
+  // configs/dataset.yaml reads it back (the dataset's rig, its 20 frames and ground truth).
+  const std::string run = scratch("run");
+  const std::string command = std::string(AVM_SLAM_EXE) + " run --config " + AVM_SOURCE_DIR +
+                              "/configs/dataset.yaml --set source.params.path=" + one +
+                              " --run-dir " + run + " > " + run + ".log 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << "see " << run << ".log";
+  std::ifstream log(run + ".log");
+  std::ostringstream text;
+  text << log.rdbuf();
+  EXPECT_NE(text.str().find("cameras: 20 dispatched; bev: 20 dispatched"), std::string::npos)
+      << text.str();
+  EXPECT_TRUE(fs::exists(fs::path(run) / "truth" / "vector_map.json"));
 }
 
 }  // namespace
