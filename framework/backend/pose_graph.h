@@ -4,7 +4,7 @@
 // The pose-graph core (docs/pose-graph.md): nodes are poses T_world_node, edges relative-pose
 // measurements T_from_to with a full information matrix, optionally under a robust loss.
 // PoseGraph2d (SE(2): x, y, yaw) and PoseGraph3d (SE(3): translation + unit quaternion) share
-// this storage; their solve() and chi2() live in pose_graph_2d.cpp and pose_graph_3d.cpp.
+// this storage; their solve() lives in pose_graph_2d.cpp and pose_graph_3d.cpp.
 //
 // Chi-square is g2o's: χ² = Σ eᵀ Ω e over the edges, with e = t2v(Z⁻¹ (X_from⁻¹ X_to)) as defined
 // in pose_graph_2d.h / pose_graph_3d.h. Ceres reports ½ Σ ‖r‖², so χ² = 2 × its cost.
@@ -139,8 +139,16 @@ class PoseGraph {
     return {nodes_.begin()->first};
   }
 
-  // g2o's χ² = Σ eᵀΩe at the current estimates, without robust losses.
-  double chi2() const;
+  // g2o's χ² = Σ eᵀΩe at the current estimates, without robust losses; edge_error() is the
+  // overload for the pose type (pose_graph_2d.h, pose_graph_3d.h), found by argument lookup.
+  double chi2() const {
+    double sum = 0.0;
+    for (const Edge& edge : edges_) {
+      const auto e = edge_error(edge, nodes_.at(edge.from), nodes_.at(edge.to));
+      sum += e.dot(edge.information * e);
+    }
+    return sum;
+  }
 
   // Minimizes options.objective from the current estimates and writes the result back.
   // Throws std::invalid_argument when options are invalid (validate_solve_options()).

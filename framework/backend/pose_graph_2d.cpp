@@ -104,16 +104,6 @@ Eigen::Vector3d edge_error(const Edge2d& edge, const Pose2d& T_world_from,
 }
 
 template <>
-double PoseGraph2d::chi2() const {
-  double sum = 0.0;
-  for (const Edge2d& edge : edges_) {
-    const Eigen::Vector3d e = edge_error(edge, nodes_.at(edge.from), nodes_.at(edge.to));
-    sum += e.dot(edge.information * e);
-  }
-  return sum;
-}
-
-template <>
 SolveReport PoseGraph2d::solve(const SolveOptions& options) {
   check_solve_options(options);
   const double initial_chi2 = chi2();

@@ -38,8 +38,6 @@ Eigen::Vector3d edge_error(const Edge2d& edge, const Pose2d& T_world_from,
                            const Pose2d& T_world_to);
 
 template <>
-double PoseGraph2d::chi2() const;
-template <>
 SolveReport PoseGraph2d::solve(const SolveOptions& options);
 
 }  // namespace avm::backend

@@ -110,16 +110,6 @@ Vector6d edge_error(const Edge3d& edge, const Pose3d& T_world_from, const Pose3d
 }
 
 template <>
-double PoseGraph3d::chi2() const {
-  double sum = 0.0;
-  for (const Edge3d& edge : edges_) {
-    const Vector6d e = edge_error(edge, nodes_.at(edge.from), nodes_.at(edge.to));
-    sum += e.dot(edge.information * e);
-  }
-  return sum;
-}
-
-template <>
 SolveReport PoseGraph3d::solve(const SolveOptions& options) {
   check_solve_options(options);
   const double initial_chi2 = chi2();

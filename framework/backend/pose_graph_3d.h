@@ -35,8 +35,6 @@ Pose3d inverse(const Pose3d& a);
 Vector6d edge_error(const Edge3d& edge, const Pose3d& T_world_from, const Pose3d& T_world_to);
 
 template <>
-double PoseGraph3d::chi2() const;
-template <>
 SolveReport PoseGraph3d::solve(const SolveOptions& options);
 
 }  // namespace avm::backend
