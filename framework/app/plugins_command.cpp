@@ -9,12 +9,17 @@
 
 #include "avm/sdk/family.h"
 #include "framework/app/exit_codes.h"
+#include "framework/config/registry_plugin_schemas.h"
 #include "framework/plugin/plugin_registry.h"
+#include "framework/rig/rig_loader.h"
+#include "framework/rig/sdk_rig.h"
 
 namespace avm::app {
 namespace {
 
 using nlohmann::json;
+
+constexpr char kCheckRig[] = "<built-in>/configs/rigs/sim_garage.yaml";
 
 json params_json(const plugin::PluginInfo& info) {
   json params = json::array();
@@ -153,11 +158,26 @@ void add_plugins_command(CLI::App& app, int* exit_code) {
                   "Show one plugin's parameters: type, range, unit, default and doc");
   cmd->add_flag("--json", options->json, "Machine-readable output (one JSON object)");
   cmd->add_flag("--check", options->check,
-                "Also create and destroy each plugin once with default parameters (in a child "
-                "process); failures are listed as refused");
+                "Also create and destroy each plugin once with default parameters and the "
+                "built-in simulator rig (in a child process); failures are listed as refused");
   cmd->add_flag("--no-probe", options->no_probe,
                 "Load libraries directly, without the crash-isolating child process");
   cmd->callback([options, exit_code] { *exit_code = run_plugins_command(*options); });
+}
+
+// The rig --check hands each instance: the built-in simulator rig, its camera parameters typed
+// by the camera models a first discovery finds; null (with a warning) when it cannot be loaded.
+std::shared_ptr<const sdk::Rig> check_rig(plugin::DiscoveryOptions discovery) {
+  discovery.check_create = false;
+  const plugin::PluginRegistry first = plugin::PluginRegistry::discover(discovery);
+  const config::RegistryPluginSchemas schemas(first);
+  try {
+    return std::make_shared<const sdk::Rig>(
+        rig::to_sdk_rig(rig::load_rig(kCheckRig, {}, &schemas).rig));
+  } catch (const std::exception& e) {
+    std::cerr << "warning: --check creates plugins without a rig: " << e.what() << "\n";
+    return nullptr;
+  }
 }
 
 int run_plugins_command(const PluginsOptions& options) {
@@ -165,6 +185,9 @@ int run_plugins_command(const PluginsOptions& options) {
   discovery.plugin_dirs = options.plugin_dirs;
   discovery.probe_in_child = !options.no_probe;
   discovery.check_create = options.check && !options.no_probe;
+  if (discovery.check_create) {
+    discovery.check_rig = check_rig(discovery);
+  }
   const plugin::PluginRegistry registry = plugin::PluginRegistry::discover(discovery);
 
   if (!options.describe.empty()) {

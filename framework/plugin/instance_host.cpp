@@ -22,11 +22,12 @@ int64_t steady_now_ns() {
 }  // namespace
 
 InstanceHost::InstanceHost(const PluginRegistry* registry, std::string instance_name, Clock clock,
-                           std::vector<std::string> chain)
+                           std::vector<std::string> chain, std::shared_ptr<const sdk::Rig> rig)
     : registry_(registry),
       instance_name_(std::move(instance_name)),
       clock_(clock ? std::move(clock) : Clock(steady_now_ns)),
-      chain_(std::move(chain)) {
+      chain_(std::move(chain)),
+      rig_(std::move(rig)) {
   services_.struct_size = sizeof services_;
   services_.api_minor = AVM_ABI_MINOR;
   services_.context = this;
@@ -77,6 +78,7 @@ avm_status InstanceHost::create_instance(void* context, avm_family family, const
     InstanceOptions options;
     options.instance_name = self->instance_name_ + "/" + name;
     options.clock = self->clock_;
+    options.rig = self->rig_;
     auto* instance = new PluginInstance(
         self->registry_->create_composed(family, name, copy, options, self->chain_));
     out->instance = instance->handle();

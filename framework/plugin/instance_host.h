@@ -9,10 +9,12 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "avm/sdk/abi.h"
+#include "avm/sdk/rig.h"
 
 namespace avm::plugin {
 
@@ -24,8 +26,9 @@ using Clock = std::function<int64_t()>;
 class InstanceHost {
  public:
   // `chain`: the plugin names from the kernel's instance down to this one, which is last.
+  // `rig` (may be null) is handed on to the instances this one composes.
   InstanceHost(const PluginRegistry* registry, std::string instance_name, Clock clock,
-               std::vector<std::string> chain);
+               std::vector<std::string> chain, std::shared_ptr<const sdk::Rig> rig = nullptr);
   InstanceHost(const InstanceHost&) = delete;
   InstanceHost& operator=(const InstanceHost&) = delete;
 
@@ -45,6 +48,7 @@ class InstanceHost {
   std::string instance_name_;
   Clock clock_;
   std::vector<std::string> chain_;  // refuses a plugin that (indirectly) creates itself
+  std::shared_ptr<const sdk::Rig> rig_;
   avm_host_services services_{};
 };
 

@@ -76,6 +76,7 @@ void probe_in_child(const std::string& path, const ProbeOptions& options, int fd
       args.params = &no_params;
       args.thread_budget = 1;
       args.instance_name = "probe";
+      args.rig = options.rig ? options.rig->view() : nullptr;
       avm_instance* instance = nullptr;
       avm_error error{};
       const avm_status status = library.table().create(&args, &instance, &error);

@@ -6,13 +6,18 @@
 #ifndef AVM_FRAMEWORK_PLUGIN_LOAD_PROBE_H_
 #define AVM_FRAMEWORK_PLUGIN_LOAD_PROBE_H_
 
+#include <memory>
 #include <string>
+
+#include "avm/sdk/rig.h"
 
 namespace avm::plugin {
 
 struct ProbeOptions {
   // Also create and destroy one instance with default parameters (`avm-slam plugins --check`).
   bool create_with_defaults = false;
+  // The rig handed to that instance (avm_create_args::rig); null: none.
+  std::shared_ptr<const sdk::Rig> rig;
   // A child that has not answered by then is killed and reported as hung [ms].
   int timeout_ms = 10000;
 };

@@ -8,6 +8,7 @@
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -98,6 +99,7 @@ void PluginRegistry::scan_directory(const SearchDir& dir, const DiscoveryOptions
     if (options.probe_in_child) {
       ProbeOptions probe;
       probe.create_with_defaults = options.check_create;
+      probe.rig = options.check_rig;
       probe.timeout_ms = options.probe_timeout_ms;
       if (ProbeResult r = probe_library_in_child(path, probe); !r.ok) {
         refused_.push_back({path, r.reason});
@@ -189,7 +191,7 @@ PluginInstance PluginRegistry::create_composed(avm_family family, const std::str
   own_chain.push_back(name);
   auto host = std::make_unique<InstanceHost>(
       this, options.instance_name.empty() ? name : options.instance_name, options.clock,
-      std::move(own_chain));
+      std::move(own_chain), options.rig);
   // Heap-held so that the views handed to the plugin stay put for the instance's life.
   auto owned = std::make_unique<sdk::ParamSet>(params);
   avm_create_args args{};
@@ -199,6 +201,10 @@ PluginInstance PluginRegistry::create_composed(avm_family family, const std::str
   args.params = owned->view();
   args.thread_budget = std::max(1, options.thread_budget);
   args.instance_name = host->instance_name().c_str();
+  // A copy: view() fills caches, and one rig may be shared by instances created on other threads.
+  const std::optional<sdk::Rig> rig =
+      options.rig ? std::optional<sdk::Rig>(*options.rig) : std::nullopt;
+  args.rig = rig ? rig->view() : nullptr;
   avm_instance* instance = nullptr;
   avm_error error{};
   avm_status status = AVM_OK;

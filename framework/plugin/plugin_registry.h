@@ -16,11 +16,13 @@
 #ifndef AVM_FRAMEWORK_PLUGIN_PLUGIN_REGISTRY_H_
 #define AVM_FRAMEWORK_PLUGIN_PLUGIN_REGISTRY_H_
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "avm/sdk/abi.h"
 #include "avm/sdk/params.h"
+#include "avm/sdk/rig.h"
 #include "framework/plugin/instance_host.h"
 #include "framework/plugin/plugin_instance.h"
 #include "framework/plugin/plugin_library.h"
@@ -37,6 +39,8 @@ struct DiscoveryOptions {
   bool probe_in_child = true;
   // With probing: also create and destroy one instance with default parameters in the child.
   bool check_create = false;
+  // The rig those instances get (a perception plugin needs cameras and a BEV); null: none.
+  std::shared_ptr<const sdk::Rig> check_rig;
   int probe_timeout_ms = 10000;  // [ms]
 };
 
@@ -64,6 +68,9 @@ struct InstanceOptions {
   std::string instance_name;  // e.g. "cameras.front", for log lines and messages
   int thread_budget = 1;
   Clock clock;  // default: steady clock
+  // The run's rig, handed to the instance at create (avm_create_args::rig) and to the
+  // instances it composes; null: none.
+  std::shared_ptr<const sdk::Rig> rig;
 };
 
 class PluginRegistry {

@@ -11,7 +11,8 @@ add_library(avm_rig STATIC
   rig.cpp
   rig_loader.cpp
   rig_pose.cpp
-  rig_schema.cpp)
+  rig_schema.cpp
+  sdk_rig.cpp)
 avm_set_warnings(avm_rig)
 target_include_directories(avm_rig PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(avm_rig PUBLIC avm_config avm_sdk Eigen3::Eigen PRIVATE opencv_core)

@@ -7,10 +7,13 @@
 //     mistyped, out-of-range or unknown parameter with a message naming the parameter;
 //   - two instances given identical input give identical output (the family's exercise).
 // Plugins come from AVM_CONFORMANCE_DIRS (colon-separated) or, by default, the build's
-// plugin folder and the good test plugins.
+// plugin folder and the good test plugins. Every instance gets the same rig, the simulator's
+// small test rig (tests/data/sim/sim_garage_small_rig.yaml: four 320 x 240 fisheyes, a 677 x 816
+// BEV), as a run would hand it; a family's workload is sized by it.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -18,7 +21,10 @@
 #include "avm/sdk/family.h"
 #include "avm/sdk/params.h"
 #include "family_exercise.h"
+#include "framework/config/registry_plugin_schemas.h"
 #include "framework/plugin/plugin_registry.h"
+#include "framework/rig/rig_loader.h"
+#include "framework/rig/sdk_rig.h"
 
 namespace avm::conformance {
 namespace {
@@ -37,6 +43,15 @@ const plugin::PluginRegistry& registry() {
     return plugin::PluginRegistry::discover(options);
   }();
   return instance;
+}
+
+const std::shared_ptr<const sdk::Rig>& conformance_rig() {
+  static const std::shared_ptr<const sdk::Rig> rig = [] {
+    const config::RegistryPluginSchemas schemas(registry());
+    return std::make_shared<const sdk::Rig>(
+        rig::to_sdk_rig(rig::load_rig(AVM_CONFORMANCE_RIG, {}, &schemas).rig));
+  }();
+  return rig;
 }
 
 struct PluginCase {
@@ -82,6 +97,7 @@ avm_status create_directly(const plugin::PluginLibrary& library, const sdk::Para
   args.params = params.view();
   args.thread_budget = 1;
   args.instance_name = "conformance";
+  args.rig = conformance_rig()->view();
   avm_instance* instance = nullptr;
   const avm_status status = library.table().create(&args, &instance, error);
   if (status == AVM_OK && instance != nullptr) {
@@ -99,6 +115,12 @@ class Conformance : public ::testing::TestWithParam<PluginCase> {
     EXPECT_NE(found, nullptr);
     return *found;
   }
+  plugin::PluginInstance create_with_defaults() const {
+    plugin::InstanceOptions options;
+    options.instance_name = "conformance";
+    options.rig = conformance_rig();
+    return registry().create(GetParam().family, GetParam().name, {}, options);
+  }
 };
 
 TEST_P(Conformance, CreatesWithDefaultParameters) {
@@ -106,7 +128,7 @@ TEST_P(Conformance, CreatesWithDefaultParameters) {
       !required.empty()) {
     GTEST_SKIP() << "needs the path parameter '" << required << "', which has no default";
   }
-  EXPECT_NO_THROW(registry().create(GetParam().family, GetParam().name, {}));
+  EXPECT_NO_THROW(create_with_defaults());
 }
 
 TEST_P(Conformance, RejectsBadParametersNamingThem) {
@@ -137,14 +159,15 @@ TEST_P(Conformance, IdenticalInputGivesIdenticalOutput) {
       !required.empty()) {
     GTEST_SKIP() << "needs the path parameter '" << required << "', which has no default";
   }
-  const plugin::PluginInstance a = registry().create(GetParam().family, GetParam().name, {});
-  const plugin::PluginInstance b = registry().create(GetParam().family, GetParam().name, {});
-  const auto first = exercise(a);
+  const plugin::PluginInstance a = create_with_defaults();
+  const plugin::PluginInstance b = create_with_defaults();
+  const sdk::Rig& rig = *conformance_rig();
+  const auto first = exercise(a, rig);
   if (!first) {
     GTEST_SKIP() << sdk::family_name(GetParam().family) << " has no exercise yet";
   }
-  EXPECT_EQ(*first, *exercise(a)) << "the same instance, called twice";
-  EXPECT_EQ(*first, *exercise(b)) << "a second instance";
+  EXPECT_EQ(*first, *exercise(a, rig)) << "the same instance, called twice";
+  EXPECT_EQ(*first, *exercise(b, rig)) << "a second instance";
 }
 
 INSTANTIATE_TEST_SUITE_P(Plugins, Conformance, ::testing::ValuesIn(cases()), case_name);

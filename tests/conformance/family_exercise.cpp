@@ -33,8 +33,8 @@ void append_image(std::string* out, const avm_image_view& view) {
 }
 
 // A BEV-like test picture: a gradient, a bright stripe and a checker patch.
-sdk::Image test_image(avm_pixel_format format) {
-  sdk::Image image(160, 120, format);
+sdk::Image test_image(avm_pixel_format format, int32_t width = 160, int32_t height = 120) {
+  sdk::Image image(width, height, format);
   const int bpp = sdk::bytes_per_pixel(format);
   for (int32_t r = 0; r < image.height(); ++r) {
     for (int32_t c = 0; c < image.width(); ++c) {
@@ -100,15 +100,17 @@ std::string exercise_camera(const sdk::CameraModel& model) {
 
 }  // namespace
 
-std::optional<std::string> exercise(const plugin::PluginInstance& instance) {
+std::optional<std::string> exercise(const plugin::PluginInstance& instance, const sdk::Rig& rig) {
   std::string out;
+  const int32_t bev_width = rig.bev.width_px;
+  const int32_t bev_height = rig.bev.height_px;
   switch (instance.library().info().family) {
     case AVM_FAMILY_CAMERA_MODEL:
       return exercise_camera(instance.client<sdk::CameraModel, avm_camera_model_table>());
     case AVM_FAMILY_SEGMENTER: {
       const auto segmenter = instance.client<sdk::Segmenter, avm_segmenter_table>();
       for (const auto format : {AVM_PIXEL_BGR8, AVM_PIXEL_GRAY8}) {
-        const sdk::Image image = test_image(format);
+        const sdk::Image image = test_image(format, bev_width, bev_height);
         const avm_image_view labels = segmenter.segment(image.view());
         EXPECT_EQ(labels.format, AVM_PIXEL_LABEL8);
         EXPECT_EQ(labels.width, image.width());
@@ -119,7 +121,7 @@ std::optional<std::string> exercise(const plugin::PluginInstance& instance) {
     }
     case AVM_FAMILY_FLARE_REMOVER: {
       const auto remover = instance.client<sdk::FlareRemover, avm_flare_remover_table>();
-      const sdk::Image image = test_image(AVM_PIXEL_BGR8);
+      const sdk::Image image = test_image(AVM_PIXEL_BGR8, bev_width, bev_height);
       const sdk::FlareRemoval result = remover.remove(image.view());
       EXPECT_EQ(result.bev.width, image.width());
       EXPECT_EQ(result.bev.height, image.height());
@@ -127,8 +129,24 @@ std::optional<std::string> exercise(const plugin::PluginInstance& instance) {
       append_image(&out, result.mask);
       return out;
     }
+    case AVM_FAMILY_STITCHER: {
+      const auto stitcher = instance.client<sdk::Stitcher, avm_stitcher_table>();
+      std::vector<sdk::Image> images;
+      std::vector<avm_image_view> views;
+      for (const sdk::RigCamera& camera : rig.cameras) {
+        images.push_back(test_image(AVM_PIXEL_BGR8, camera.width, camera.height));
+      }
+      for (const sdk::Image& image : images) {
+        views.push_back(image.view());
+      }
+      const avm_image_view bev = stitcher.stitch(views.data(), views.size());
+      EXPECT_EQ(bev.width, bev_width);
+      EXPECT_EQ(bev.height, bev_height);
+      append_image(&out, bev);
+      return out;
+    }
     default:
-      // Stitchers, fusion modes, matchers, loop detectors and sources get their workloads with
+      // Fusion modes, matchers, loop detectors and sources get their workloads with
       // their first real plugins (their tables are provisional until then).
       return std::nullopt;
   }

@@ -10,14 +10,16 @@
 #include <optional>
 #include <string>
 
+#include "avm/sdk/rig.h"
 #include "framework/plugin/plugin_instance.h"
 
 namespace avm::conformance {
 
-// The serialized outputs, or nullopt when the family has no exercise yet. Throws sdk::Error
-// when a call fails; adds gtest failures for broken family identities (e.g. a camera model
-// whose unproject does not invert project).
-std::optional<std::string> exercise(const plugin::PluginInstance& instance);
+// The serialized outputs, or nullopt when the family has no exercise yet. Images are sized by
+// `rig` (the one the instance was created with): the BEV's size, each camera's size. Throws
+// sdk::Error when a call fails; adds gtest failures for broken family identities (e.g. a camera
+// model whose unproject does not invert project).
+std::optional<std::string> exercise(const plugin::PluginInstance& instance, const sdk::Rig& rig);
 
 }  // namespace avm::conformance
 

@@ -51,7 +51,7 @@ extern "C" {
 #endif
 
 #define AVM_ABI_MAJOR 0
-#define AVM_ABI_MINOR 2
+#define AVM_ABI_MINOR 3
 #define AVM_PLUGIN_QUERY_SYMBOL "avm_plugin_query_v0"
 #define AVM_PLUGIN_QUERY_SYMBOL_PREFIX "avm_plugin_query_v"
 
@@ -280,6 +280,48 @@ typedef struct avm_host_services {
   void (*destroy_instance)(void* context, avm_instance_ref* ref);
 } avm_host_services;
 
+/* ---- the rig [API minor 3] ---------------------------------------------------------------- */
+
+/* The BEV image and its virtual camera (DESIGN.md §5): a floor point (x, y) in base_link [m] is
+ * at u = base_link_px[0] - y / metres_per_pixel, v = base_link_px[1] - x / metres_per_pixel. */
+typedef struct avm_bev_geometry {
+  int32_t width_px;
+  int32_t height_px;
+  double metres_per_pixel; /* [m/px] */
+  double base_link_px[2];  /* (u, v) of base_link's origin [px] */
+} avm_bev_geometry;
+
+typedef struct avm_rig_camera {
+  const char* name;                  /* unique in the rig; images come in rig order */
+  const char* model;                 /* camera-model plugin name */
+  const avm_param_set* model_params; /* its parameters (width, height included), for
+                                        avm_host_services::create_instance */
+  int32_t width;                     /* [px] */
+  int32_t height;                    /* [px] */
+  avm_pose T_base_cam;               /* base_link ← <name>_optical */
+  double time_offset_s;              /* added to the camera's stamps to give base time [s] */
+} avm_rig_camera;
+
+/* The run's rig (docs/rig.md), as the kernel loaded and validated it. */
+typedef struct avm_rig_view {
+  uint32_t struct_size;
+  uint32_t api_minor;
+  const char* name;
+  const avm_rig_camera* cameras;
+  size_t camera_count;
+  avm_bev_geometry bev;
+  int32_t has_imu; /* 0: the vehicle has no IMU; the imu_* fields are then unset */
+  avm_pose T_base_imu;
+  double imu_time_offset_s;
+  int32_t has_wheels; /* 0: no wheel odometry; the wheel fields are then unset */
+  double wheel_radii_m[4]; /* front left, front right, rear left, rear right */
+  int64_t ticks_per_revolution;
+  double front_track_m;
+  double rear_track_m;
+  double wheelbase_m;
+  double wheels_time_offset_s;
+} avm_rig_view;
+
 /* ---- create arguments and the entries every family table starts with ------------------------ */
 
 typedef struct avm_create_args {
@@ -289,6 +331,10 @@ typedef struct avm_create_args {
   const avm_param_set* params;   /* valid for the instance's life */
   int32_t thread_budget;         /* ≥ 1 */
   const char* instance_name;     /* e.g. "cameras.front"; for log lines */
+  /* ---- API minor 3 ---- */
+  /* The run's rig; NULL when the host has none (e.g. `avm-slam plugins --check`). Valid during
+   * create only: an instance copies what it keeps (the SDK's PluginContext copies it all). */
+  const avm_rig_view* rig;
 } avm_create_args;
 
 #define AVM_TABLE_HEADER                                                                   \

@@ -11,13 +11,16 @@
 #ifndef AVM_SDK_PLUGIN_H_
 #define AVM_SDK_PLUGIN_H_
 
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "avm/sdk/abi.h"
 #include "avm/sdk/params.h"
+#include "avm/sdk/rig.h"
 #include "avm/sdk/status.h"
 
 namespace avm::sdk {
@@ -116,7 +119,13 @@ class PluginContext {
       : host_(args->host),
         params_(specs, args->params),
         thread_budget_(args->thread_budget > 0 ? args->thread_budget : 1),
-        instance_name_(args->instance_name ? args->instance_name : "") {}
+        instance_name_(args->instance_name ? args->instance_name : "") {
+    // A host of API minor < 3 passes a shorter struct without the rig.
+    if (args->struct_size >= offsetof(avm_create_args, rig) + sizeof(args->rig) &&
+        args->rig != nullptr) {
+      rig_ = Rig::FromView(*args->rig);
+    }
+  }
 
   const Host& host() const { return host_; }
   const Params& params() const { return params_; }
@@ -124,12 +133,16 @@ class PluginContext {
   int thread_budget() const { return thread_budget_; }
   // The configuration path of the instance, e.g. "cameras.front"; for messages.
   const std::string& instance_name() const { return instance_name_; }
+  // The run's rig (a copy); null when the host has none (`avm-slam plugins --check`, a host of
+  // API minor < 3). A plugin that cannot work without one throws a clear error at create.
+  const Rig* rig() const { return rig_ ? &*rig_ : nullptr; }
 
  private:
   Host host_;
   Params params_;
   int thread_budget_;
   std::string instance_name_;
+  std::optional<Rig> rig_;
 };
 
 class Plugin {
@@ -143,6 +156,7 @@ class Plugin {
   const Host& host() const { return context_.host(); }
   const Params& params() const { return context_.params(); }
   const PluginContext& context() const { return context_; }
+  const Rig* rig() const { return context_.rig(); }
 
  private:
   PluginContext context_;

@@ -15,6 +15,7 @@
 #include "avm/sdk/params.h"
 #include "avm/sdk/plugin.h"
 #include "avm/sdk/register.h"
+#include "avm/sdk/rig.h"
 #include "avm/sdk/source.h"
 #include "avm/sdk/status.h"
 

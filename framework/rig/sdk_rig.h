@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The avm-slam Authors
+//
+// The kernel's rig (rig.h) as the SDK's sdk::Rig, which the plugin registry hands to every
+// instance it creates (avm_create_args::rig, API minor 3).
+#ifndef AVM_FRAMEWORK_RIG_SDK_RIG_H_
+#define AVM_FRAMEWORK_RIG_SDK_RIG_H_
+
+#include <Eigen/Geometry>
+
+#include "avm/sdk/rig.h"
+#include "framework/rig/rig.h"
+
+namespace avm::rig {
+
+avm_pose to_avm_pose(const Eigen::Isometry3d& T);
+sdk::Rig to_sdk_rig(const Rig& rig);
+
+}  // namespace avm::rig
+
+#endif  // AVM_FRAMEWORK_RIG_SDK_RIG_H_
