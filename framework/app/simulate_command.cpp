@@ -23,7 +23,7 @@
 #include "framework/dataset/dataset_recorder.h"
 #include "framework/dataset/dataset_writer.h"
 #include "framework/dataset/output_folder.h"
-#include "framework/dataset/png_file.h"
+#include "framework/io/png_file.h"
 #include "framework/dataset/preview_strip.h"
 #include "framework/dataset/size_estimate.h"
 #include "framework/plugin/plugin_registry.h"
@@ -269,7 +269,7 @@ int run_simulate_command(const SimulateOptions& o) {
 
     if (!recorder.preview().empty()) {
       std::vector<uint8_t> png;
-      dataset::encode_png(dataset::compose_preview(recorder.preview()).view(), &png);
+      io::encode_png(dataset::compose_preview(recorder.preview()).view(), &png);
       writer.write_extra(dataset::kPreviewFile, png);
     } else {
       std::cerr << "warning: no preview.png: frame " << recorder_options.preview_frame

@@ -9,7 +9,6 @@ add_library(avm_dataset STATIC
   dataset_recorder.cpp
   dataset_writer.cpp
   output_folder.cpp
-  png_file.cpp
   preview_strip.cpp
   size_estimate.cpp)
 avm_set_warnings(avm_dataset)

@@ -10,7 +10,7 @@
 
 #include "framework/dataset/dataset_layout.h"
 #include "framework/dataset/output_folder.h"
-#include "framework/dataset/png_file.h"
+#include "framework/io/png_file.h"
 #include "framework/io/tum_trajectory.h"
 
 namespace avm::dataset {
@@ -267,26 +267,26 @@ void DatasetWriter::write_truth_pose(const avm_stamped_pose& pose) {
 
 void DatasetWriter::write_png(const std::string& relative_dir, int64_t stamp_ns,
                               const sdk::Image& image) {
-  encode_png(image.view(), &png_);
+  io::encode_png(image.view(), &png_);
   const fs::path folder = dir_ / relative_dir;
   fs::create_directories(folder);
   std::string name;
   append_int(stamp_ns, &name);
-  write_file(folder / (name + ".png"), png_.data(), png_.size());
+  io::write_file(folder / (name + ".png"), png_.data(), png_.size());
   bytes_written_ += png_.size();
 }
 
 void DatasetWriter::write_text(const std::string& relative, const std::string& text) {
   const fs::path path = dir_ / relative;
   fs::create_directories(path.parent_path());
-  write_file(path, reinterpret_cast<const uint8_t*>(text.data()), text.size());
+  io::write_file(path, reinterpret_cast<const uint8_t*>(text.data()), text.size());
   bytes_written_ += text.size();
 }
 
 void DatasetWriter::write_extra(const std::string& relative, const std::vector<uint8_t>& bytes) {
   const fs::path path = dir_ / relative;
   fs::create_directories(path.parent_path());
-  write_file(path, bytes.data(), bytes.size());
+  io::write_file(path, bytes.data(), bytes.size());
   bytes_written_ += bytes.size();
 }
 

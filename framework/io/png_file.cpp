@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The avm-slam Authors
-#include "framework/dataset/png_file.h"
+#include "framework/io/png_file.h"
 
 #include <cerrno>
 #include <cstdio>
@@ -12,7 +12,7 @@
 
 #include "avm/sdk/image.h"
 
-namespace avm::dataset {
+namespace avm::io {
 
 void encode_png(const avm_image_view& image, std::vector<uint8_t>* png) {
   sdk::check_image_view(image, "PNG image");
@@ -42,4 +42,4 @@ void write_file(const std::filesystem::path& path, const uint8_t* bytes, size_t 
   }
 }
 
-}  // namespace avm::dataset
+}  // namespace avm::io

@@ -7,8 +7,8 @@
 // swaps), GRAY8 and LABEL8 an 8-bit grey PNG.
 //
 // Thread-safety: reentrant.
-#ifndef AVM_FRAMEWORK_DATASET_PNG_FILE_H_
-#define AVM_FRAMEWORK_DATASET_PNG_FILE_H_
+#ifndef AVM_FRAMEWORK_IO_PNG_FILE_H_
+#define AVM_FRAMEWORK_IO_PNG_FILE_H_
 
 #include <cstdint>
 #include <filesystem>
@@ -16,7 +16,7 @@
 
 #include "avm/sdk/abi.h"
 
-namespace avm::dataset {
+namespace avm::io {
 
 inline constexpr int kPngCompression = 3;  // zlib level 0..9: 3 trades size for encode speed
 
@@ -28,6 +28,6 @@ void encode_png(const avm_image_view& image, std::vector<uint8_t>* png);
 // and the system's reason (e.g. "No space left on device").
 void write_file(const std::filesystem::path& path, const uint8_t* bytes, size_t size);
 
-}  // namespace avm::dataset
+}  // namespace avm::io
 
-#endif  // AVM_FRAMEWORK_DATASET_PNG_FILE_H_
+#endif  // AVM_FRAMEWORK_IO_PNG_FILE_H_

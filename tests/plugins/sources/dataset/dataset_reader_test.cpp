@@ -18,7 +18,7 @@
 
 #include "avm/sdk/sdk.h"
 #include "framework/dataset/dataset_writer.h"
-#include "framework/dataset/png_file.h"
+#include "framework/io/png_file.h"
 #include "framework/plugin/plugin_registry.h"
 #include "framework/runtime/event_source.h"
 #include "framework/runtime/offline_executor.h"
@@ -226,15 +226,15 @@ TEST(DatasetReader, RejectsAPngWhoseDataIsCorruptEvenWithItsEnd) {
 TEST(DatasetReader, RejectsAnImageOfTheWrongSizeOrFormat) {
   const Written w = write_dataset("wrong_size");
   std::vector<uint8_t> png;
-  dataset::encode_png(sdk::Image(9, 8, AVM_PIXEL_GRAY8).view(), &png);
+  io::encode_png(sdk::Image(9, 8, AVM_PIXEL_GRAY8).view(), &png);
   const fs::path cam = w.dir / "cameras/cam1/1000000000.png";
-  dataset::write_file(cam, png.data(), png.size());
+  io::write_file(cam, png.data(), png.size());
   EXPECT_THAT(read_error(w.dir),
               HasSubstr(cam.string() + ": 9x8 px; the rig says 8x8 for camera cam1"));
   const Written g = write_dataset("wrong_format");
-  dataset::encode_png(sdk::Image(24, 20, AVM_PIXEL_GRAY8).view(), &png);
+  io::encode_png(sdk::Image(24, 20, AVM_PIXEL_GRAY8).view(), &png);
   const fs::path bev = g.dir / "bev/1000000000.png";
-  dataset::write_file(bev, png.data(), png.size());
+  io::write_file(bev, png.data(), png.size());
   EXPECT_THAT(read_error(g.dir),
               HasSubstr(bev.string() + ": 1 channel; bev images are BGR8 (3 channels)"));
 }
