@@ -2,6 +2,7 @@
 // Copyright 2026 The avm-slam Authors
 #include "framework/app/run_command.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -15,6 +16,7 @@
 #include "framework/config/problem.h"
 #include "framework/config/registry_plugin_schemas.h"
 #include "framework/eval/run_accuracy.h"
+#include "framework/eval/run_perception.h"
 #include "framework/io/run_directory.h"
 #include "framework/pipeline/pipeline.h"
 #include "framework/plugin/plugin_registry.h"
@@ -114,6 +116,13 @@ int run(const RunOptions& options) {
   pipeline_options.fusion = c.fusion;
   pipeline_options.rig_from_source = c.rig.file.empty();
   pipeline_options.rig_overrides = c.rig.overrides;
+  if (!c.rig.file.empty()) pipeline_options.rig = rig.rig;
+  pipeline_options.frontend = c.frontend;
+  pipeline_options.class_count = 1;
+  for (const config::SemanticClass& k : c.classes) {
+    pipeline_options.class_count = std::max(pipeline_options.class_count, k.id + 1);
+  }
+  pipeline_options.save_label_images_every = c.output.save_label_images_every;
   pipeline_options.init.timeout_s = c.init.timeout_s;
   pipeline_options.reorder.reorder_window_ns =
       static_cast<int64_t>(std::llround(c.runtime.reorder_window_s * 1e9));
@@ -145,11 +154,19 @@ int run(const RunOptions& options) {
     std::cout << " (initialized at t=" << runtime::format_stamp(*report.initialized_at_ns) << " s)";
   }
   std::cout << "; sensors: " << report.counts_summary << "\n";
+  if (report.perception_frames > 0) {
+    std::cout << "perception: " << report.perception_frames << " frames from "
+              << (report.perception_input == "cameras" ? "the stitched cameras" : "BEV frames")
+              << ", " << std::llround(report.mean_points) << " semantic points per frame; "
+              << report.label_images << " label images in " << (run.path() / "labels").string()
+              << "\n";
+    std::cout << "accuracy: " << eval::to_string(eval::evaluate_run_perception(run.path())) << "\n";
+  }
   if (c.fusion.enabled()) {
     std::cout << "accuracy: " << eval::to_string(eval::evaluate_run_accuracy(run.path())) << "\n";
   } else {
-    std::cout << "accuracy: none yet (no fusion mode configured, so no trajectory to compare; "
-                 "ground truth is in "
+    std::cout << "accuracy: trajectory none yet (no fusion mode configured, so no trajectory to "
+                 "compare; ground truth is in "
               << (run.path() / "truth").string() << ")\n";
   }
   std::cout << "avm-slam run: stages not built yet: " << join(not_built) << "\n";

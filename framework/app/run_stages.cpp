@@ -19,7 +19,6 @@ std::vector<std::string> stages_not_built(const config::Config& c) {
       {"stitching", &c.frontend.stitcher},
       {"flare removal", &c.frontend.flare_remover},
       {"segmentation", &c.frontend.segmenter},
-      {"semantic extraction", nullptr},
       {"semantic ICP", &c.frontend.matcher},
       {"keyframes and submaps", nullptr},
       {"loop detection", &c.backend.loop_detector},

@@ -3,6 +3,7 @@
 # avm_eval: the metrics (docs/evaluation.md). The only library that reads ground truth.
 # Headers are included as "framework/eval/<name>.h".
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
 
 add_library(avm_eval STATIC
   alignment.cpp
@@ -13,8 +14,9 @@ add_library(avm_eval STATIC
   loop_truth.cpp
   relative_pose_error.cpp
   run_accuracy.cpp
+  run_perception.cpp
   segmentation.cpp)
 target_include_directories(avm_eval PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(avm_eval PUBLIC avm_io Eigen3::Eigen)
+target_link_libraries(avm_eval PUBLIC avm_io Eigen3::Eigen PRIVATE opencv_core opencv_imgcodecs)
 target_compile_features(avm_eval PUBLIC cxx_std_17)
 avm_set_warnings(avm_eval)

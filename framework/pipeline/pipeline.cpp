@@ -11,8 +11,11 @@
 
 #include "avm/sdk/sdk.h"
 #include "framework/config/registry_plugin_schemas.h"
+#include "framework/frontend/perception.h"
 #include "framework/io/stamped_pose.h"
+#include "framework/pipeline/label_samples.h"
 #include "framework/rig/rig_loader.h"
+#include "framework/rig/sdk_rig.h"
 #include "framework/runtime/data_clock.h"
 #include "framework/runtime/event_source.h"
 #include "framework/runtime/offline_executor.h"
@@ -34,12 +37,14 @@ io::StampedPose to_stamped_pose(const avm_stamped_pose& p) {
 }
 
 // Routes dispatched events: the gate sees each first; motion samples always reach the fusion
-// mode; an image frame gets a predicted pose once initialized; ground truth is only recorded.
-// Without a fusion mode (fusion and gate null) the data is only counted and recorded.
+// mode; an image frame gets a predicted pose once initialized and goes through perception;
+// ground truth is only recorded. Without a fusion mode (fusion and gate null) the data is only
+// counted, perceived and recorded.
 class PipelineConsumer : public runtime::EventConsumer {
  public:
-  PipelineConsumer(const sdk::FusionMode* fusion, runtime::InitializationGate* gate)
-      : fusion_(fusion), gate_(gate) {}
+  PipelineConsumer(const sdk::FusionMode* fusion, runtime::InitializationGate* gate,
+                   frontend::Perception* perception, LabelSamples* samples)
+      : fusion_(fusion), gate_(gate), perception_(perception), samples_(samples) {}
 
   void consume(const runtime::SensorEvent& event) override {
     if (gate_ != nullptr) {
@@ -67,14 +72,20 @@ class PipelineConsumer : public runtime::EventConsumer {
           check_pose(T_odom_base, event.stamp_ns);
           trajectory_.push_back(to_stamped_pose(T_odom_base));
         }
+        perceive(event);
         break;
       case runtime::Sensor::kGroundTruth:
         truth_.push_back(to_stamped_pose(event.ground_truth));
         break;
-      case runtime::Sensor::kTruthImages:
-        break;  // for framework/eval through the run directory once perception lands
+      case runtime::Sensor::kTruthImages: {
+        const std::vector<avm_image_view> views = image_views(event);
+        samples_->on_truth(event.stamp_ns, views.data(), views.size());
+        break;
+      }
     }
   }
+
+  int64_t points() const { return points_; }
 
   int64_t images() const { return images_; }
   const std::vector<io::StampedPose>& trajectory() const { return trajectory_; }
@@ -97,8 +108,37 @@ class PipelineConsumer : public runtime::EventConsumer {
     }
   }
 
+  static std::vector<avm_image_view> image_views(const runtime::SensorEvent& event) {
+    std::vector<avm_image_view> views;
+    for (const sdk::Image& image : event.images) {
+      views.push_back(image.view());
+    }
+    return views;
+  }
+
+  void perceive(const runtime::SensorEvent& event) {
+    if (perception_ == nullptr) {
+      return;
+    }
+    const frontend::PerceptionInput input = perception_->input();
+    const frontend::PerceptionFrame* frame = nullptr;
+    if (input == frontend::PerceptionInput::kCameras && event.sensor == runtime::Sensor::kCameras) {
+      const std::vector<avm_image_view> views = image_views(event);
+      frame = &perception_->from_cameras(event.stamp_ns, views.data(), views.size());
+    } else if (input == frontend::PerceptionInput::kBev && event.sensor == runtime::Sensor::kBev) {
+      frame = &perception_->from_bev(event.images.front().view());
+    }
+    if (frame != nullptr) {
+      points_ += static_cast<int64_t>(frame->points.count);
+      samples_->on_frame(*frame);
+    }
+  }
+
   const sdk::FusionMode* fusion_;
   runtime::InitializationGate* gate_;
+  frontend::Perception* perception_;
+  LabelSamples* samples_;
+  int64_t points_ = 0;
   int64_t images_ = 0;
   std::vector<io::StampedPose> trajectory_;
   std::vector<io::StampedPose> truth_;
@@ -117,9 +157,10 @@ json counts_json(const runtime::RunCounts& counts) {
   return out;
 }
 
-// The source's rig, validated like a rig file, into the run directory; "<where> (summary)".
-std::string write_source_rig(const plugin::PluginRegistry& registry, const PipelineOptions& options,
-                             const sdk::Source& source, const io::RunDirectory& run) {
+// The source's rig, validated like a rig file, into the run directory.
+rig::LoadedRig write_source_rig(const plugin::PluginRegistry& registry,
+                                const PipelineOptions& options, const sdk::Source& source,
+                                const io::RunDirectory& run) {
   const std::string text = source.rig_yaml();
   if (text.empty()) {
     throw sdk::invalid_argument("the configuration names no rig file (rig.file) and source '" +
@@ -129,6 +170,11 @@ std::string write_source_rig(const plugin::PluginRegistry& registry, const Pipel
   const rig::LoadedRig loaded = rig::load_rig_text(
       text, "<source " + options.source.plugin + ">/rig.yaml", options.rig_overrides, &schemas);
   run.write_text("rig.yaml", rig::print_rig(loaded));
+  return loaded;
+}
+
+// "<where> (4 cameras, BEV 1354x1632)".
+std::string rig_summary(const rig::LoadedRig& loaded) {
   return loaded.file + " (" + std::to_string(loaded.rig.cameras.size()) + " cameras, BEV " +
          std::to_string(loaded.rig.bev.width_px) + "x" + std::to_string(loaded.rig.bev.height_px) +
          ")";
@@ -173,10 +219,32 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
       registry.create(AVM_FAMILY_SOURCE, options.source.plugin, options.source.params,
                       instance_options("source", options, clock));
   const auto source_client = source.client<sdk::Source, avm_source_table>();
+  std::optional<rig::Rig> rig = options.rig;
   if (options.rig_from_source) {
-    report.rig = write_source_rig(registry, options, source_client, run);
+    const rig::LoadedRig loaded = write_source_rig(registry, options, source_client, run);
+    report.rig = rig_summary(loaded);
+    rig = loaded.rig;
   }
   write_truth_files(source_client, run);
+
+  std::optional<frontend::Perception> perception;
+  const frontend::PerceptionInput input = [&] {
+    try {
+      return frontend::choose_input(options.frontend, source_client.provided_sensors());
+    } catch (const std::invalid_argument& e) {
+      throw sdk::invalid_argument(e.what());
+    }
+  }();
+  if (input != frontend::PerceptionInput::kNone) {
+    if (!rig) {
+      throw sdk::invalid_argument("perception needs a rig: set rig.file");
+    }
+    plugin::InstanceOptions perception_options = instance_options("frontend", options, clock);
+    perception_options.rig = std::make_shared<const sdk::Rig>(rig::to_sdk_rig(*rig));
+    perception.emplace(registry, options.frontend, options.class_count, *rig, input,
+                       perception_options);
+  }
+  LabelSamples samples(&run, options.save_label_images_every);
 
   std::optional<plugin::PluginInstance> fusion;
   std::optional<sdk::FusionMode> fusion_client;
@@ -189,7 +257,8 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
     summary["initialization"]["required"] =
         runtime::sensor_mask_names(fusion_client->required_sensors());
   }
-  PipelineConsumer consumer(fusion_client ? &*fusion_client : nullptr, gate ? &*gate : nullptr);
+  PipelineConsumer consumer(fusion_client ? &*fusion_client : nullptr, gate ? &*gate : nullptr,
+                            perception ? &*perception : nullptr, &samples);
   const runtime::EventSource events = runtime::sdk_event_source(source_client);
 
   runtime::RunSummary executed;
@@ -223,6 +292,13 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
   report.initialized_at_ns = gate ? gate->initialized_at_ns() : std::nullopt;
   report.truth_poses = static_cast<int64_t>(consumer.truth().size());
   report.counts_summary = executed.counts.summary();
+  report.perception_input = frontend::perception_input_name(input);
+  report.perception_frames = perception ? perception->frames() : 0;
+  report.mean_points =
+      report.perception_frames > 0
+          ? static_cast<double>(consumer.points()) / static_cast<double>(report.perception_frames)
+          : 0.0;
+  report.label_images = samples.written();
 
   if (fusion) {
     run.write_trajectory("trajectory.tum", consumer.trajectory(),
@@ -241,6 +317,11 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
   summary["initialization"]["initialized_at"] =
       report.initialized_at_ns ? runtime::format_stamp(*report.initialized_at_ns) : "";
   summary["sensors"] = counts_json(executed.counts);
+  summary["perception"] = {{"input", report.perception_input},
+                           {"frames", report.perception_frames},
+                           {"mean_points", report.mean_points},
+                           {"label_images", report.label_images},
+                           {"truth_label_images", samples.truth_written()}};
   if (executed.first_stamp_ns && executed.last_stamp_ns) {
     summary["data_span"] = {{"first", runtime::format_stamp(*executed.first_stamp_ns)},
                             {"last", runtime::format_stamp(*executed.last_stamp_ns)}};
@@ -254,6 +335,9 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
   execution["mode"] = options.real_time ? "real_time" : "offline";
   execution["source_library"] = source.library().path();
   execution["fusion_library"] = fusion ? fusion->library().path() : "";
+  if (perception) {
+    execution["perception"] = perception->timing();
+  }
   report.timing = std::move(execution);
   return report;
 }

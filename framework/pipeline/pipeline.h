@@ -7,6 +7,11 @@
 // mode's predicted T_odom_base. The front-end perception, matching and the back-end join here
 // as their stages land; until then the run records which stages are not built.
 //
+// With a segmenter configured, every image frame also runs the perception chain (stitcher,
+// flare remover, segmenter, semantic extraction; frontend/perception.h) on the source's camera
+// sets or BEV frames, and every n-th frame's labels are sampled into the run directory
+// (label_samples.h).
+//
 // Outputs (docs/run-output.md): trajectory.tum (when a fusion mode is configured),
 // truth/trajectory.tum when the source streams ground truth and the source's static truth files
 // under truth/ (written here, read only by framework/eval), summary.json, and rig.yaml when the
@@ -28,6 +33,7 @@
 #include "framework/config/override.h"
 #include "framework/io/run_directory.h"
 #include "framework/plugin/plugin_registry.h"
+#include "framework/rig/rig.h"
 #include "framework/runtime/initialization_gate.h"
 #include "framework/runtime/reorder_buffer.h"
 
@@ -43,6 +49,10 @@ struct PipelineOptions {
   // rig is then an error.
   bool rig_from_source = false;
   std::vector<config::Override> rig_overrides;
+  std::optional<rig::Rig> rig;       // the rig file's, when rig_from_source is false
+  config::FrontendOptions frontend;  // the perception stages; no segmenter: none run
+  int class_count = 6;               // the configuration's class table size
+  int save_label_images_every = 50;  // every n-th perception frame's labels; 0 = none
   runtime::InitializationOptions init;
   runtime::ReorderOptions reorder;
   bool real_time = false;       // replay paced to the wall clock instead of as fast as possible
@@ -60,6 +70,10 @@ struct RunReport {
   int64_t poses = 0;  // poses in trajectory.tum
   std::optional<int64_t> initialized_at_ns;
   int64_t truth_poses = 0;
+  std::string perception_input;  // "cameras", "bev" or "none"
+  int64_t perception_frames = 0;
+  double mean_points = 0.0;    // semantic points per perception frame
+  int64_t label_images = 0;    // sampled into labels/
   std::string counts_summary;  // per-sensor read / dispatched / dropped, one line
   double wall_time_s = 0.0;
   // Wall-clock facts (durations, thread count, library paths) for timing.json, which the

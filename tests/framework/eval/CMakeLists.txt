@@ -1,9 +1,11 @@
 # SPDX-License-Identifier: Apache-2.0
 # Copyright 2026 The avm-slam Authors
 foreach(name IN ITEMS alignment association ate drift error_statistics loop_truth
-                      relative_pose_error run_accuracy segmentation)
+                      relative_pose_error run_accuracy run_perception segmentation)
   avm_add_test(avm_eval_${name}_test SOURCES ${name}_test.cpp LIBS avm_eval LABELS eval)
 endforeach()
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
+target_link_libraries(avm_eval_run_perception_test PRIVATE opencv_core opencv_imgcodecs)
 
 # The ATE cross-check against the independent numpy reference (tests/reference/ate_reference.py).
 # Debian's numpy loads only in /usr/bin/python3 (DESIGN.md §6), hence that default.

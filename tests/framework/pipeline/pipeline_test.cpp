@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 const plugin::PluginRegistry& registry() {
   static const plugin::PluginRegistry r = [] {
     plugin::DiscoveryOptions o;
-    o.plugin_dirs = {std::string(AVM_TEST_PLUGIN_DIR) + "/runtime"};
+    o.plugin_dirs = {std::string(AVM_TEST_PLUGIN_DIR) + "/runtime",
+                     std::string(AVM_TEST_PLUGIN_DIR) + "/good"};
     o.use_environment = o.use_executable_dir = o.use_install_prefix = false;
     o.probe_in_child = false;
     return plugin::PluginRegistry::discover(o);
@@ -111,6 +112,34 @@ TEST(Pipeline, AFailedRunLeavesASummarySayingWhy) {
   EXPECT_NE(summary.find("\"status\": \"failed\""), std::string::npos) << summary;
   EXPECT_NE(summary.find("no data from imu by t=2.000000000 s"), std::string::npos) << summary;
   EXPECT_FALSE(fs::exists(run.path() / "trajectory.tum"));
+}
+
+TEST(Pipeline, PerceptionSamplesLabelsAndTheirTruthIntoTheRunDirectory) {
+  const io::RunDirectory run = fresh_run("pipeline_perception");
+  PipelineOptions o = options("imu_wheel", sdk::ParamSet()
+                                               .set("duration_s", sdk::ParamValue::Double(2))
+                                               .set("bev", sdk::ParamValue::Bool(true))
+                                               .set("truth_images", sdk::ParamValue::Bool(true)));
+  o.rig = rig::Rig{};
+  o.rig->bev = rig::BevGeometry{24, 20, 0.1, {12.0, 10.0}};  // the source's default BEV size
+  o.frontend.segmenter.plugin = "test_threshold_segmenter";
+  o.frontend.extraction.pixel_stride = 1;
+  o.save_label_images_every = 5;
+  const RunReport r = run_pipeline(registry(), o, run);
+  // 21 BEV frames (10 Hz over 2 s, both ends): frames 0, 5, 10, 15, 20 are sampled.
+  EXPECT_EQ(r.perception_input, "bev");
+  EXPECT_EQ(r.perception_frames, 21);
+  EXPECT_EQ(r.label_images, 5);
+  EXPECT_GT(r.mean_points, 0.0);
+  int labels = 0, truth = 0;
+  for (const auto& e : fs::directory_iterator(run.path() / "labels")) labels += e.is_regular_file();
+  for (const auto& e : fs::directory_iterator(run.path() / "truth/labels")) {
+    truth += e.is_regular_file();
+  }
+  EXPECT_EQ(labels, 5);
+  EXPECT_EQ(truth, 5);
+  EXPECT_TRUE(fs::exists(run.path() / "truth/flare_mask"));
+  EXPECT_NE(read(run.path() / "summary.json").find("\"label_images\": 5"), std::string::npos);
 }
 
 TEST(Pipeline, UnknownPluginsAreNamed) {
