@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "avm/sdk/abi.h"
+#include "framework/app/eval_perception_command.h"
 #include "framework/app/exit_codes.h"
 #include "framework/app/optimize_command.h"
 #include "framework/app/plugins_command.h"
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   add_plugins_command(app, &exit_code);
   add_optimize_command(app, &exit_code);
   add_simulate_command(app, &exit_code);
+  add_eval_perception_command(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,14 +2,14 @@
 # Copyright 2026 The avm-slam Authors
 # The avm-slam command as a user runs it: exit codes, help, version, plugin listing.
 find_package(nlohmann_json 3 REQUIRED)
-avm_add_test(avm_cli_test SOURCES main_test.cpp plugins_command_test.cpp run_command_test.cpp
-                          simulate_command_test.cpp
+avm_add_test(avm_cli_test SOURCES eval_perception_command_test.cpp main_test.cpp
+                          plugins_command_test.cpp run_command_test.cpp simulate_command_test.cpp
              LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(avm_cli_test PRIVATE
   AVM_SLAM_EXE="$<TARGET_FILE:avm-slam>"
   AVM_TEST_PLUGIN_DIR="${AVM_TEST_PLUGIN_DIR}"
   AVM_PLUGIN_OUTPUT_DIR="${AVM_PLUGIN_OUTPUT_DIR}")
-add_dependencies(avm_cli_test avm-slam avm_test_plugins)
+add_dependencies(avm_cli_test avm-slam avm_test_plugins pinhole)
 add_dependencies(avm_cli_test dataset)  # the dataset source plugin (simulate_command_test)
 
 # `avm-slam optimize` (framework/app/optimize_command.cpp) on the g2o files of tests/data.
