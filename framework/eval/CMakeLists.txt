@@ -3,11 +3,12 @@
 # avm_eval: the metrics (docs/evaluation.md). The only library that reads ground truth.
 # Headers are included as "framework/eval/<name>.h".
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 
 add_library(avm_eval STATIC
   alignment.cpp
   association.cpp
+  bev_alignment.cpp
   ate.cpp
   drift.cpp
   error_statistics.cpp
@@ -17,6 +18,7 @@ add_library(avm_eval STATIC
   run_perception.cpp
   segmentation.cpp)
 target_include_directories(avm_eval PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(avm_eval PUBLIC avm_io Eigen3::Eigen PRIVATE opencv_core opencv_imgcodecs)
+target_link_libraries(avm_eval PUBLIC avm_io avm_sdk Eigen3::Eigen opencv_core
+                      PRIVATE opencv_imgproc opencv_imgcodecs)
 target_compile_features(avm_eval PUBLIC cxx_std_17)
 avm_set_warnings(avm_eval)
