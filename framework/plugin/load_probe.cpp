@@ -67,8 +67,9 @@ void probe_in_child(const std::string& path, const ProbeOptions& options, int fd
     write_all(fd, "L");
     answer = "O";
     const auto& library = std::get<PluginLibrary>(loaded);
-    // A plugin that needs a file (a dataset folder, a rig) cannot be created with defaults.
-    if (options.create_with_defaults && required_path_parameter(library.info()).empty()) {
+    // A plugin that needs a file (a dataset folder) cannot be created with defaults: a failure
+    // is a refusal only when every path parameter has a default.
+    if (options.create_with_defaults) {
       avm_param_set no_params{};
       avm_create_args args{};
       args.struct_size = sizeof args;
@@ -80,7 +81,9 @@ void probe_in_child(const std::string& path, const ProbeOptions& options, int fd
       avm_instance* instance = nullptr;
       avm_error error{};
       const avm_status status = library.table().create(&args, &instance, &error);
-      if (status != AVM_OK) {
+      if (status != AVM_OK && !required_path_parameter(library.info()).empty()) {
+        // Created only with its file; not a fault of the library.
+      } else if (status != AVM_OK) {
         answer = std::string("R") +
                  (status == AVM_ERROR_EXCEPTION ? "exception inside the plugin during create: "
                                                 : "create with default parameters failed: ") +

@@ -14,6 +14,7 @@
 
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -48,8 +49,10 @@ const plugin::PluginRegistry& registry() {
 const std::shared_ptr<const sdk::Rig>& conformance_rig() {
   static const std::shared_ptr<const sdk::Rig> rig = [] {
     const config::RegistryPluginSchemas schemas(registry());
+    rig::RigLoadOptions options;  // out-of-tree plugin folders may lack its camera model
+    options.accept_unknown_camera_models = true;
     return std::make_shared<const sdk::Rig>(
-        rig::to_sdk_rig(rig::load_rig(AVM_CONFORMANCE_RIG, {}, &schemas).rig));
+        rig::to_sdk_rig(rig::load_rig(AVM_CONFORMANCE_RIG, {}, &schemas, options).rig));
   }();
   return rig;
 }
@@ -121,14 +124,28 @@ class Conformance : public ::testing::TestWithParam<PluginCase> {
     options.rig = conformance_rig();
     return registry().create(GetParam().family, GetParam().name, {}, options);
   }
+  // The instance with default parameters, or nullopt (and why in *skip) when creating it fails
+  // and the plugin has a path parameter without a default, which it may need (a dataset
+  // reader's folder); an optional one (a stitcher's homography file) lets it create.
+  std::optional<plugin::PluginInstance> create_unless_a_path_is_needed(std::string* skip) const {
+    try {
+      return create_with_defaults();
+    } catch (const std::exception& e) {
+      const std::string required = plugin::required_path_parameter(library().info());
+      if (required.empty()) {
+        throw;
+      }
+      *skip = "needs the path parameter '" + required + "', which has no default: " + e.what();
+      return std::nullopt;
+    }
+  }
 };
 
 TEST_P(Conformance, CreatesWithDefaultParameters) {
-  if (const std::string required = plugin::required_path_parameter(library().info());
-      !required.empty()) {
-    GTEST_SKIP() << "needs the path parameter '" << required << "', which has no default";
+  std::string skip;
+  if (!create_unless_a_path_is_needed(&skip)) {
+    GTEST_SKIP() << skip;
   }
-  EXPECT_NO_THROW(create_with_defaults());
 }
 
 TEST_P(Conformance, RejectsBadParametersNamingThem) {
@@ -155,11 +172,12 @@ TEST_P(Conformance, RejectsBadParametersNamingThem) {
 }
 
 TEST_P(Conformance, IdenticalInputGivesIdenticalOutput) {
-  if (const std::string required = plugin::required_path_parameter(library().info());
-      !required.empty()) {
-    GTEST_SKIP() << "needs the path parameter '" << required << "', which has no default";
+  std::string skip;
+  std::optional<plugin::PluginInstance> first_instance = create_unless_a_path_is_needed(&skip);
+  if (!first_instance) {
+    GTEST_SKIP() << skip;
   }
-  const plugin::PluginInstance a = create_with_defaults();
+  const plugin::PluginInstance& a = *first_instance;
   const plugin::PluginInstance b = create_with_defaults();
   const sdk::Rig& rig = *conformance_rig();
   const auto first = exercise(a, rig);

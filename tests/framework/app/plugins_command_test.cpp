@@ -12,6 +12,7 @@
 namespace avm::testing {
 namespace {
 
+using ::testing::ContainsRegex;
 using ::testing::HasSubstr;
 const std::string kDir = AVM_TEST_PLUGIN_DIR;
 
@@ -37,7 +38,7 @@ TEST(PluginsCommand, TextListingShowsRefusedAndShadowedSections) {
   const CommandResult r =
       run_avm_slam("plugins --plugin-dir " + kDir + "/good --plugin-dir " + kDir + "/shadow");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(r.out, HasSubstr("camera_model  test_pinhole"));
+  EXPECT_THAT(r.out, ContainsRegex("camera_model +test_pinhole"));  // columns fit the names
   EXPECT_THAT(r.out, HasSubstr("Shadowed (1):\n  " + kDir +
                                "/shadow/libtest_shadow_pinhole.so: camera_model plugin "
                                "'test_pinhole' is shadowed by " +
