@@ -24,3 +24,62 @@ if(TARGET avm_garage_sim_core)
   set_target_properties(avm_garage_sim_benchmark PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)
 endif()
+
+# --- H2: the `specular` flare remover (flare_benchmark.cpp's header gives the command). ---
+if(TARGET specular AND TARGET garage_sim)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core)
+  add_executable(avm_flare_benchmark flare_benchmark.cpp)
+  avm_set_warnings(avm_flare_benchmark)
+  target_include_directories(avm_flare_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(avm_flare_benchmark PRIVATE avm_config avm_rig avm_plugin opencv_core
+                        benchmark::benchmark)
+  target_compile_definitions(avm_flare_benchmark PRIVATE
+    AVM_PLUGIN_OUTPUT_DIR="${AVM_PLUGIN_OUTPUT_DIR}" AVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(avm_flare_benchmark specular garage_sim kannala_brandt)
+  set_target_properties(avm_flare_benchmark PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)
+endif()
+
+# --- H1: the `lut_stitcher` stitcher (stitcher_benchmark.cpp's header gives the command). ---
+if(TARGET avm_lut_stitcher_core AND TARGET kannala_brandt)
+  add_executable(avm_stitcher_benchmark stitcher_benchmark.cpp)
+  avm_set_warnings(avm_stitcher_benchmark)
+  target_include_directories(avm_stitcher_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(avm_stitcher_benchmark PRIVATE avm_lut_stitcher_core avm_config avm_rig
+                        avm_plugin opencv_core opencv_imgproc benchmark::benchmark)
+  target_compile_definitions(avm_stitcher_benchmark PRIVATE
+    AVM_PLUGIN_OUTPUT_DIR="${AVM_PLUGIN_OUTPUT_DIR}" AVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(avm_stitcher_benchmark kannala_brandt)
+  set_target_properties(avm_stitcher_benchmark PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)
+endif()
+
+# --- H3: the `classical` segmenter (segmenter_benchmark.cpp's header gives the command). ---
+if(TARGET avm_seg_classical_core AND TARGET garage_sim)
+  add_executable(avm_segmenter_benchmark segmenter_benchmark.cpp)
+  avm_set_warnings(avm_segmenter_benchmark)
+  target_include_directories(avm_segmenter_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(avm_segmenter_benchmark PRIVATE avm_seg_classical_core avm_config
+                        avm_rig avm_plugin benchmark::benchmark)
+  target_compile_definitions(avm_segmenter_benchmark PRIVATE
+    AVM_PLUGIN_OUTPUT_DIR="${AVM_PLUGIN_OUTPUT_DIR}" AVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(avm_segmenter_benchmark garage_sim kannala_brandt)
+  set_target_properties(avm_segmenter_benchmark PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)
+endif()
+
+# The kernel's semantic extraction (extraction_benchmark.cpp's header gives the command).
+if(TARGET garage_sim AND TARGET kannala_brandt)
+  add_executable(avm_extraction_benchmark extraction_benchmark.cpp)
+  avm_set_warnings(avm_extraction_benchmark)
+  target_include_directories(avm_extraction_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(avm_extraction_benchmark PRIVATE avm_frontend avm_config avm_rig avm_plugin
+                        benchmark::benchmark)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core)
+  target_link_libraries(avm_extraction_benchmark PRIVATE opencv_core)
+  target_compile_definitions(avm_extraction_benchmark PRIVATE
+    AVM_PLUGIN_OUTPUT_DIR="${AVM_PLUGIN_OUTPUT_DIR}" AVM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(avm_extraction_benchmark garage_sim kannala_brandt)
+  set_target_properties(avm_extraction_benchmark PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)
+endif()

@@ -40,16 +40,17 @@ fusion:                    # odometry from IMU, wheels or both (the fusion-mode 
   plugin: ""               # imu_wheel once built
   params: {}
 
-frontend:
-  stitcher:                # fisheye images -> BEV (paper Eq. 1)
-    plugin: ""
+frontend:                  # the perception chain (docs/frontend.md)
+  stitcher:                # fisheye images -> BEV (paper Eq. 1); runs when the source streams
+    plugin: lut_stitcher   # cameras (add `cameras` to source.params.streams); a source's BEV
+    params: {}             # frames (an AVM unit's output, as here) skip it
+  flare_remover:           # removes ceiling-light reflections from the BEV; "" = off
+    plugin: specular
     params: {}
-  flare_remover:           # removes light flare from the BEV
-    plugin: ""
-    params: {}
-  segmenter:               # BEV -> class labels
-    plugin: ""
-    params: {}
+  segmenter:               # BEV -> class labels; "" = no perception
+    plugin: classical
+    params:
+      scale: 0.25          # segment at 1/4 resolution: 4.2 cm/px on the demo's 1.05 cm/px BEV
   matcher:                 # frame-to-submap registration of semantic points
     plugin: ""
     params: {}
@@ -74,7 +75,8 @@ backend:
 
 output:
   run_dir: runs/latest     # relative to the working folder
-  save_label_images_every: 50   # every n-th keyframe's label image; 0 = none
+  save_label_images_every: 50   # every n-th perception frame's labels (+ flare mask, truth)
+                                # into the run directory; 0 = none
   dds:
     enabled: false         # publish pose, odometry, tf, status and map over Cyclone DDS
     domain_id: 0

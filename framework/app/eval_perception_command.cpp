@@ -102,6 +102,13 @@ int run_eval_perception(const EvalPerceptionOptions& o) {
                 << fixed(e.flare_mask_iou_all) << " (all); flare removal closes "
                 << fixed(100 * e.gap_closed, 1) << " % of the flared-to-flare-free mIoU gap\n";
     }
+    if (e.stitched) {
+      const eval::TileAlignment& a = e.stitch_alignment;
+      std::cout << "stitcher: " << a.within(2.0) << " of " << a.tiles()
+                << " textured tiles within 5 m shifted <= 2 px against the source's BEV ("
+                << fixed(100 * a.fraction_within(2.0), 1) << " %); median "
+                << fixed(a.quantile(0.5)) << " px, p95 " << fixed(a.quantile(0.95)) << " px\n";
+    }
     std::cout << "time per frame: flare removal " << fixed(e.flare_removal_ms, 1)
               << " ms, segmentation " << fixed(e.segmentation_ms, 1) << " ms ("
               << o.evaluation.threads << " thread(s); wall clock)\n";

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <stdexcept>
 
@@ -105,6 +106,12 @@ PerceptionEvaluation evaluate_perception(const plugin::PluginRegistry& registry,
     remover_instance =
         make(AVM_FAMILY_FLARE_REMOVER, config.frontend.flare_remover, "frontend.flare_remover");
   }
+  std::optional<plugin::PluginInstance> stitcher_instance;
+  if (config.frontend.stitcher.enabled() && (source.provided_sensors() & AVM_SENSOR_CAMERAS)) {
+    stitcher_instance = make(AVM_FAMILY_STITCHER, config.frontend.stitcher, "frontend.stitcher");
+  }
+  cv::Mat stitched;
+  int64_t stitched_ns = -1;
   const int variants = remover_instance ? 3 : 2;
   auto variant_index = [&](Variant v) { return remover_instance || v == kFlared ? v : v - 1; };
 
@@ -119,6 +126,16 @@ PerceptionEvaluation evaluate_perception(const plugin::PluginRegistry& registry,
   int64_t removed_frames = 0, segmented = 0;
   avm_source_event event{};
   while (source.next(&event)) {
+    if (event.kind == AVM_SENSOR_CAMERAS && stitcher_instance &&
+        out.bev_frames % options.every_n == 0) {
+      const avm_image_view bev =
+          stitcher_instance->client<sdk::Stitcher, avm_stitcher_table>().stitch(event.images,
+                                                                                event.image_count);
+      cv::Mat(bev.height, bev.width, CV_8UC3, const_cast<uint8_t*>(bev.data),
+              static_cast<size_t>(bev.stride_bytes))
+          .copyTo(stitched);
+      stitched_ns = event.stamp_ns;
+    }
     if (event.kind == AVM_SENSOR_BEV) {
       if (options.max_frames > 0 && out.bev_frames == options.max_frames) {
         break;
@@ -126,6 +143,16 @@ PerceptionEvaluation evaluate_perception(const plugin::PluginRegistry& registry,
       const bool sampled = out.bev_frames % options.every_n == 0;
       ++out.bev_frames;
       const avm_image_view& bev = event.images[0];
+      if (sampled && stitched_ns == event.stamp_ns) {
+        const cv::Mat reference(bev.height, bev.width, CV_8UC3, const_cast<uint8_t*>(bev.data),
+                                static_cast<size_t>(bev.stride_bytes));
+        if (reference.size() != stitched.size()) {
+          throw std::invalid_argument("the stitcher's BEV differs in size from the source's");
+        }
+        out.stitch_alignment.append(eval::align_tiles(stitched, eval::nonblack(stitched), reference,
+                                                      eval::nonblack(reference), base.rig->bev));
+        out.stitched = true;
+      }
       if (sampled) {
         pending.stamp_ns = event.stamp_ns;
         pending.bev.assign(bev);
@@ -243,6 +270,12 @@ nlohmann::json to_json(const PerceptionEvaluation& e) {
       {"flare_mask_iou", number(e.flare_mask_iou)},
       {"flare_mask_iou_all", number(e.flare_mask_iou_all)},
       {"gap_closed", number(e.gap_closed)},
+      {"stitch_alignment",
+       e.stitched ? nlohmann::json{{"tiles", e.stitch_alignment.tiles()},
+                                   {"fraction_within_2px", e.stitch_alignment.fraction_within(2.0)},
+                                   {"median_px", e.stitch_alignment.quantile(0.5)},
+                                   {"p95_px", e.stitch_alignment.quantile(0.95)}}
+                  : nlohmann::json()},
       {"timing_ms", {{"flare_removal", e.flare_removal_ms}, {"segmentation", e.segmentation_ms}}}};
 }
 

@@ -7,6 +7,12 @@
 // (the ceiling flare removal can reach) — and the flare remover's mask against the truth mask.
 // Scores come from framework/eval (segmentation.h); the truth images are used only for scoring.
 //
+// With a stitcher configured and a source that streams camera sets, the stitched BEV of every
+// sampled frame is also aligned tile by tile against the source's BEV of the same stamp
+// (eval/bev_alignment.h): the share of textured 64 x 64 tiles within 5 m whose best shift is
+// <= 2 px. The stitcher uses the evaluation's rig (the source's, with its calibration errors, or
+// rig.file: the simulator's true rig is configs/rigs/sim_garage.yaml).
+//
 // The flare remover sees every BEV frame in order (it may use the frames before), the
 // segmenter only the sampled ones. "Flare-heavy" frames are the sampled frames whose truth
 // flare mask covers the largest share of the scored pixels (truth label ≠ 255): the top
@@ -20,6 +26,7 @@
 #include <vector>
 
 #include "framework/config/config.h"
+#include "framework/eval/bev_alignment.h"
 #include "framework/eval/run_perception.h"
 #include "framework/eval/segmentation.h"
 #include "framework/plugin/plugin_registry.h"
@@ -52,7 +59,9 @@ struct PerceptionEvaluation {
   // Of the mIoU gap between flared and flare-free input on flare-heavy frames, the share the
   // flare remover closes: (removed - flared) / (free - flared); NaN without a gap or remover.
   double gap_closed = 0.0;
-  double flare_removal_ms = 0.0;  // mean per frame [ms] (wall clock; not deterministic)
+  bool stitched = false;                 // a stitcher ran on the sampled camera sets
+  eval::TileAlignment stitch_alignment;  // its tiles over every sampled frame
+  double flare_removal_ms = 0.0;         // mean per frame [ms] (wall clock; not deterministic)
   double segmentation_ms = 0.0;
 };
 

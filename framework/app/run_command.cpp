@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "avm/sdk/family.h"
@@ -35,7 +36,9 @@ struct RunOptions {
   std::vector<std::string> sets;
   std::vector<std::string> plugin_dirs;
   std::string run_dir;  // "" = output.run_dir
-  int threads = 1;
+  // The thread budget of each plugin instance: this machine's cores, at most 8. Offline output
+  // does not depend on it.
+  int threads = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 8);
   bool strict = false;
   bool print_config = false;
   std::vector<std::string> command_line;
@@ -197,7 +200,8 @@ void add_run_command(CLI::App& app, const std::vector<std::string>& command_line
                   "Write the run here instead of output.run_dir (a previous run there is "
                   "replaced; any other non-empty folder is refused)");
   cmd->add_option("--threads", options->threads,
-                  "Thread budget of each plugin instance; offline output does not depend on it")
+                  "Thread budget of each plugin instance (default: this machine's cores, at most "
+                  "8); offline output does not depend on it")
       ->check(CLI::Range(1, 256));
   cmd->add_flag("--strict", options->strict,
                 "Fail on a sample out of time order instead of dropping it "

@@ -118,11 +118,12 @@ TEST(ConfigLoader, PluginNamesAndParametersAreCheckedAgainstTheirSchemas) {
               "row 0, got 1",
           f + ":17:17: frontend.stitcher.params.K: expected double array 3x3, got 1x4",
           f + ":18:23: frontend.segmenter.plugin: unknown segmenter plugin \"deeplab\"; "
-              "available: threshold"));
+              "available: classical, threshold"));
 }
 
 TEST(ConfigLoader, UnknownPluginListsTheAvailableOnes) {
-  const FakePluginSchemas schemas;
+  FakePluginSchemas schemas;
+  schemas.remove(AVM_FAMILY_FLARE_REMOVER, "specular");  // a family without plugins
   const auto problems = problems_of([&] {
     load_config_text("config_version: 1\nfrontend:\n  matcher: {plugin: gicp}\n", "x.yaml", {},
                      &schemas);
@@ -302,7 +303,7 @@ TEST(ConfigLoader, WithoutSchemasPluginParametersAreInferred) {
 }
 
 TEST(ConfigLoader, BuiltInDefaultLoadsAndValidates) {
-  // The default names no plugin that is not built yet, so it validates against any registry.
+  // The default's plugins are in the fake schemas with the parameters it sets.
   const FakePluginSchemas schemas;
   const LoadedConfig c = load_config("", {}, &schemas);
   EXPECT_EQ(c.file, "<built-in>/configs/default.yaml");
@@ -318,9 +319,15 @@ TEST(ConfigLoader, BuiltInDefaultLoadsAndValidates) {
   }
   EXPECT_NE(rig.find("sim_garage.yaml"), std::string::npos);
   EXPECT_EQ(read_source_file(rig), read_source_file("<built-in>/configs/rigs/sim_garage.yaml"));
-  // Apart from its source, the file states exactly the code's defaults.
+  // Apart from its source and its front-end chain, the file states exactly the code's defaults.
+  EXPECT_EQ(c.config.frontend.stitcher.plugin, "lut_stitcher");
+  EXPECT_EQ(c.config.frontend.flare_remover.plugin, "specular");
+  EXPECT_EQ(c.config.frontend.segmenter.plugin, "classical");
   Config expected;
   expected.source = c.config.source;
+  expected.frontend.stitcher = c.config.frontend.stitcher;
+  expected.frontend.flare_remover = c.config.frontend.flare_remover;
+  expected.frontend.segmenter = c.config.frontend.segmenter;
   expected.output.run_dir = (std::filesystem::current_path() / "runs/latest").string();
   EXPECT_TRUE(c.config == expected);
 }

@@ -46,6 +46,9 @@ class FakePluginSchemas final : public PluginSchemas {
         {ParamSpec::Array("K", 3, 3, {1, 0, 0, 0, 1, 0, 0, 0, 1}, "", "undistortion matrix"),
          ParamSpec::Int("blend_px", 8, "px", "seam blend width").range(0, 64)});
     add(AVM_FAMILY_SEGMENTER, "threshold", {ParamSpec::Int("level", 128, "", "grey level")});
+    // What configs/default.yaml's front-end names.
+    add(AVM_FAMILY_FLARE_REMOVER, "specular", {});
+    add(AVM_FAMILY_SEGMENTER, "classical", {ParamSpec::Double("scale", 0.5, "", "resolution")});
     add(AVM_FAMILY_LOOP_DETECTOR, "spq", {ParamSpec::Double("min_score", 0.6, "", "accept")});
     add(AVM_FAMILY_CAMERA_MODEL, "pinhole",
         {ParamSpec::Double("fx", 800.0, "px", "focal length along u").range(1.0, 1e5),
