@@ -77,8 +77,13 @@ inline avm_image_view view_of(const cv::Mat& m, avm_pixel_format format, int64_t
 inline SimRun simulate_frames(const SimFrameOptions& options) {
   const plugin::PluginRegistry& registry = build_tree_registry();
   const config::RegistryPluginSchemas schemas(registry);
-  const config::LoadedConfig loaded =
-      config::load_config(options.config, options.overrides, &schemas);
+  // Only the source runs: the front-end slots are cleared, so a build without those plugins
+  // still loads the configuration.
+  std::vector<std::string> overrides = {"frontend.stitcher.plugin=\"\"",
+                                        "frontend.flare_remover.plugin=\"\"",
+                                        "frontend.segmenter={plugin: \"\"}"};
+  overrides.insert(overrides.end(), options.overrides.begin(), options.overrides.end());
+  const config::LoadedConfig loaded = config::load_config(options.config, overrides, &schemas);
   const config::PluginSlot& slot = loaded.config.source;
   if (slot.plugin != "garage_sim") {
     throw std::invalid_argument(options.config + ": source is '" + slot.plugin +
