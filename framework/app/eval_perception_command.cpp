@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "avm/sdk/sdk.h"
+#include "framework/app/command_config.h"
 #include "framework/app/exit_codes.h"
 #include "framework/app/perception_evaluation.h"
 #include "framework/config/config_loader.h"
@@ -59,20 +60,14 @@ void print_table(const char* title, const std::vector<VariantScore>& scores,
 }
 
 int run_eval_perception(const EvalPerceptionOptions& o) {
-  plugin::DiscoveryOptions discovery;
-  discovery.plugin_dirs = o.plugin_dirs;
-  config::LoadedConfig loaded;
-  std::unique_ptr<plugin::PluginRegistry> registry;
+  CommandConfig setup;
   try {
-    for (const auto& d : config::plugin_dirs_of(o.config, o.sets))
-      discovery.plugin_dirs.push_back(d);
-    registry =
-        std::make_unique<plugin::PluginRegistry>(plugin::PluginRegistry::discover(discovery));
-    const config::RegistryPluginSchemas schemas(*registry);
-    loaded = config::load_config(o.config, o.sets, &schemas);
+    setup = load_command_config(o.config, o.sets, o.plugin_dirs);
   } catch (const config::ConfigError& e) {
     return fail(kUsage, e.what());
   }
+  const config::LoadedConfig& loaded = setup.loaded;
+  const std::unique_ptr<plugin::PluginRegistry>& registry = setup.registry;
   const config::Config& c = loaded.config;
   if (!c.source.enabled()) return fail(kUsage, "source.plugin is empty");
   try {

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "avm/sdk/source.h"
+#include "framework/app/command_config.h"
 #include "framework/app/exit_codes.h"
 #include "framework/config/config_loader.h"
 #include "framework/config/registry_plugin_schemas.h"
@@ -23,9 +24,9 @@
 #include "framework/dataset/dataset_recorder.h"
 #include "framework/dataset/dataset_writer.h"
 #include "framework/dataset/output_folder.h"
-#include "framework/io/png_file.h"
 #include "framework/dataset/preview_strip.h"
 #include "framework/dataset/size_estimate.h"
+#include "framework/io/png_file.h"
 #include "framework/plugin/plugin_registry.h"
 #include "framework/rig/rig_loader.h"
 #include "framework/runtime/data_clock.h"
@@ -125,21 +126,14 @@ std::string counts_line(const dataset::DatasetCounts& counts) {
 
 int run_simulate_command(const SimulateOptions& o) {
   const Clock::time_point start = Clock::now();
-  plugin::DiscoveryOptions discovery;
-  discovery.plugin_dirs = o.plugin_dirs;
-  config::LoadedConfig loaded;
-  std::unique_ptr<plugin::PluginRegistry> registry;
+  CommandConfig setup;
   try {
-    for (const auto& d : config::plugin_dirs_of(o.config, o.sets)) {
-      discovery.plugin_dirs.push_back(d);
-    }
-    registry =
-        std::make_unique<plugin::PluginRegistry>(plugin::PluginRegistry::discover(discovery));
-    const config::RegistryPluginSchemas schemas(*registry);
-    loaded = config::load_config(o.config, o.sets, &schemas);
+    setup = load_command_config(o.config, o.sets, o.plugin_dirs);
   } catch (const config::ConfigError& e) {
     return fail(kUsage, e.what());
   }
+  const config::LoadedConfig& loaded = setup.loaded;
+  const std::unique_ptr<plugin::PluginRegistry>& registry = setup.registry;
   const config::Config& c = loaded.config;
   if (!c.source.enabled()) {
     return fail(kUsage, loaded.file +
