@@ -43,6 +43,7 @@ STITCH = [
     ("dataset's perturbed rig", []),
 ]
 STITCH_SETS = ["source.params.seed=31", "source.params.streams=[cameras, bev, truth_images]",
+               "source.params.camera_rate_hz=1",  # one frame a second: 10 views over 30 s
                "frontend.flare_remover.plugin=\"\"", "frontend.segmenter.plugin=classical"]
 CLASSES = ["lane_line", "parking_slot_line", "zebra_crossing", "arrow", "other_paint"]
 
@@ -128,8 +129,10 @@ def main():
     ] + [f"| {n} | {a['tiles']} | {fmt(100 * a['fraction_within_2px'], 1)} % | "
          f"{fmt(a['median_px'], 2)} px | {fmt(a['p95_px'], 2)} px |" for n, a in stitch] + [
         "",
-        "The issue's bound (≥ 95 % within 2 px with the true rig) is asserted by",
-        "`avm_lut_stitcher_test`. Commands:",
+        "The views are one a second over the first 30 s of the drive (the first 3 s standing",
+        "still). The issue's bound (≥ 95 % within 2 px with the true rig) is asserted by",
+        "`avm_lut_stitcher_test`; the perturbed rig's figure is reported, not bounded: a 0.5°",
+        "tilt moves floor points 3 m out by about 8 cm (8 px) for a camera 1 m up. Commands:",
         "",
         "```sh",
     ] + stitch_commands + [
@@ -158,7 +161,11 @@ def main():
     lines += [
         "",
         "*Gap closed*: (mIoU after removal − mIoU flared) / (mIoU flare-free − mIoU flared), on",
-        "the flare-heavy frames.",
+        "the flare-heavy frames. The issue asks for at least 50 %; `specular` does not reach it",
+        "yet ([front-end](frontend.md#flare-remover-specular-pluginsflarespecular)). mIoU",
+        "averages the marking classes present in the truth or the prediction of that input, so a",
+        "class that only one input predicts (a lane line where the truth has none) counts as 0",
+        "for that input alone.",
         "",
         "### All scored frames",
         "",
