@@ -2,7 +2,8 @@
 // Copyright 2026 The avm-slam Authors
 #include "framework/eval/alignment.h"
 
-#include <Eigen/SVD>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -18,14 +19,23 @@ std::string FormatMetres(double value) {
   return buffer;
 }
 
-// RMS extent of the centred points along their principal axes [m], largest first: singular
-// values of the centred D x N matrix over sqrt(N).
+// RMS extent of the centred points along their principal axes [m], largest first: the singular
+// values of the centred D x N matrix over sqrt(N), i.e. the square roots of the eigenvalues of
+// the D x D covariance (a fixed-size solver: an SVD of the D x N matrix costs a minute to
+// compile).
 template <int D>
 Eigen::Matrix<double, D, 1> PrincipalSpreads(const Eigen::Matrix<double, D, Eigen::Dynamic>& p) {
   const Eigen::Matrix<double, D, 1> centroid = p.rowwise().mean();
   const Eigen::Matrix<double, D, Eigen::Dynamic> centred = p.colwise() - centroid;
-  Eigen::JacobiSVD<Eigen::Matrix<double, D, Eigen::Dynamic>> svd(centred);
-  return svd.singularValues() / std::sqrt(static_cast<double>(p.cols()));
+  const Eigen::Matrix<double, D, D> covariance =
+      centred * centred.transpose() / static_cast<double>(p.cols());
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>> solver(covariance,
+                                                                          Eigen::EigenvaluesOnly);
+  Eigen::Matrix<double, D, 1> spreads;
+  for (int i = 0; i < D; ++i) {  // eigenvalues ascend; spreads descend
+    spreads(i) = std::sqrt(std::max(0.0, solver.eigenvalues()(D - 1 - i)));
+  }
+  return spreads;
 }
 
 // Why rotation is not observable from `p` (empty when it is): all points at one place, or, when
@@ -139,7 +149,7 @@ AlignmentMode parse_alignment_mode(std::string_view text) {
 }
 
 Alignment align_positions(const Eigen::Matrix3Xd& p_world, const Eigen::Matrix3Xd& p_ref,
-                         const AlignmentOptions& options) {
+                          const AlignmentOptions& options) {
   if (p_world.cols() != p_ref.cols()) {
     throw std::invalid_argument("alignment: " + std::to_string(p_world.cols()) +
                                 " ground-truth positions but " + std::to_string(p_ref.cols()) +
