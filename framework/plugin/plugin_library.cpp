@@ -115,9 +115,10 @@ size_t required_table_size(avm_family family, uint32_t api_minor) {
     case AVM_FAMILY_SEGMENTER:
       return sizeof(avm_segmenter_table);
     case AVM_FAMILY_FUSION_MODE:
-      return sizeof(avm_fusion_mode_table);
+      return api_minor < 4 ? offsetof(avm_fusion_mode_table, preintegrate)
+                           : sizeof(avm_fusion_mode_table);
     case AVM_FAMILY_MATCHER:
-      return sizeof(avm_matcher_table);
+      return api_minor < 4 ? offsetof(avm_matcher_table, set_target) : sizeof(avm_matcher_table);
     case AVM_FAMILY_LOOP_DETECTOR:
       return sizeof(avm_loop_detector_table);
     case AVM_FAMILY_SOURCE:

@@ -51,7 +51,7 @@ extern "C" {
 #endif
 
 #define AVM_ABI_MAJOR 0
-#define AVM_ABI_MINOR 3
+#define AVM_ABI_MINOR 4
 #define AVM_PLUGIN_QUERY_SYMBOL "avm_plugin_query_v0"
 #define AVM_PLUGIN_QUERY_SYMBOL_PREFIX "avm_plugin_query_v"
 
@@ -390,6 +390,41 @@ typedef struct avm_segmenter_table {
 } avm_segmenter_table;
 
 /* Fusion mode [provisional]: pose prediction from IMU and/or wheels in `odom`. */
+
+/* The motion of base_link between two stamps, pre-integrated from the mode's samples
+ * [API minor 4], for the back-end's kinematic constraints. */
+typedef struct avm_preintegration {
+  int64_t from_ns;
+  int64_t to_ns;
+  avm_pose T_from_to;        /* base_link at from_ns ← base_link at to_ns */
+  avm_covariance covariance; /* of T_from_to, right perturbation (avm_covariance) */
+  uint32_t observed;         /* AVM_PREINTEGRATION_* bits: the parts the sensors measured */
+  uint32_t reserved;
+  double gyro_bias[3];       /* the gyro bias the rotation was integrated with [rad/s] */
+  /* ∂Log(ΔR)/∂b_g [s], row-major 3×3: the first-order change of the rotation's tangent for a
+   * gyro-bias change (Forster et al. 2017, Eq. 44); zero when no gyro was used. */
+  double dR_dgyro_bias[9];
+} avm_preintegration;
+
+/* avm_preintegration::observed. A part not observed carries a variance the consumer must not
+ * use (the wheel-free `imu` mode's translation, for example). */
+enum { AVM_PREINTEGRATION_TRANSLATION = 1u << 0, AVM_PREINTEGRATION_ROTATION = 1u << 1 };
+
+/* What a fusion mode reports about itself [API minor 4]. */
+typedef struct avm_fusion_state {
+  int64_t stamp_ns;    /* of the newest sample used */
+  int32_t initialized; /* every required sensor has data and the mode's own start-up is done */
+  uint32_t flags;      /* AVM_FUSION_* bits */
+  double speed_mps;    /* signed, along base_link x */
+  double yaw_rate_radps;
+  double gyro_bias[3]; /* the current estimate [rad/s]; zero without an IMU */
+} avm_fusion_state;
+
+/* avm_fusion_state::flags. SLIP: the wheels' yaw rate disagrees with the gyro's beyond the
+ * mode's gate (wheel measurements are then down-weighted or skipped, as the mode documents).
+ * STANDSTILL: the vehicle is detected standing still. */
+enum { AVM_FUSION_SLIP = 1u << 0, AVM_FUSION_STANDSTILL = 1u << 1 };
+
 typedef struct avm_fusion_mode_table {
   AVM_TABLE_HEADER;
   /* Bit mask of avm_sensor_kind the mode needs before the kernel initializes. */
@@ -397,28 +432,56 @@ typedef struct avm_fusion_mode_table {
   avm_status (*add_imu)(avm_instance* instance, const avm_imu_sample* sample, avm_error* error);
   avm_status (*add_wheels)(avm_instance* instance, const avm_wheel_sample* sample,
                            avm_error* error);
-  /* T_odom_base predicted at stamp_ns (≥ the last corrected stamp). */
+  /* T_odom_base predicted at stamp_ns (≥ the last corrected stamp), with its covariance. */
   avm_status (*predict)(avm_instance* instance, int64_t stamp_ns, avm_stamped_pose* out,
                         avm_error* error);
   /* A measured T_odom_base (from matching) with its covariance. */
   avm_status (*correct)(avm_instance* instance, const avm_stamped_pose* measured, avm_error* error);
+  /* ---- API minor 4 ---- */
+  /* The motion between two stamps (from_ns < to_ns, both inside the span of samples the mode
+   * still holds, which it documents); AVM_ERROR_UNSUPPORTED where the mode cannot. */
+  avm_status (*preintegrate)(avm_instance* instance, int64_t from_ns, int64_t to_ns,
+                             avm_preintegration* out, avm_error* error);
+  avm_status (*state)(avm_instance* instance, avm_fusion_state* out, avm_error* error);
 } avm_fusion_mode_table;
 
 /* Matcher [provisional]: registers `source` (points in its own frame) to `target`. */
 typedef struct avm_match_result {
   avm_pose T_target_source;
-  avm_covariance covariance;
+  avm_covariance covariance; /* of T_target_source, right perturbation; a planar matcher fills
+                                the (x, y, rz) block and leaves z, rx, ry zero */
   int32_t converged;
   int32_t iterations;
   double rmse; /* [m] over inliers */
   double inlier_ratio;
+  /* ---- API minor 4 ---- */
+  /* The match score loop detectors threshold: the class-weighted fraction of the target's
+   * points inside the source's footprint that have a same-class source point within 0.1 m
+   * (at the result's pose); 0 when no target point overlaps. */
+  double score;
+  /* The smallest eigenvalue of the final Gauss–Newton Hessian (information) over (x, y, rz)
+   * and its unit eigenvector; `degenerate` when it is below the matcher's threshold, and the
+   * pose then keeps the guess along that direction. */
+  double min_eigenvalue;
+  double min_eigenvector[3];
+  int32_t degenerate;
+  int32_t overlap_points; /* target points inside the source's footprint */
 } avm_match_result;
 
 typedef struct avm_matcher_table {
   AVM_TABLE_HEADER;
+  /* One-shot: sets `target` (as set_target does) and matches `source` to it. */
   avm_status (*match)(avm_instance* instance, const avm_point_cloud_view* source,
                       const avm_point_cloud_view* target, const avm_pose* T_target_source_guess,
                       avm_match_result* out, avm_error* error);
+  /* ---- API minor 4 ---- */
+  /* Copies `target` and builds its search structures, kept until the next set_target or
+   * match; match_target then registers sources against it without rebuilding. */
+  avm_status (*set_target)(avm_instance* instance, const avm_point_cloud_view* target,
+                           avm_error* error);
+  avm_status (*match_target)(avm_instance* instance, const avm_point_cloud_view* source,
+                             const avm_pose* T_target_source_guess, avm_match_result* out,
+                             avm_error* error);
 } avm_matcher_table;
 
 /* Loop detector [provisional]: fed keyframes; reports candidate loops keyframe → submap. */

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "avm/sdk/abi.h"
@@ -33,6 +34,16 @@ class FusionModePlugin : public Plugin {
   virtual void add_wheels(const avm_wheel_sample& sample) = 0;
   virtual avm_stamped_pose predict(int64_t stamp_ns) = 0;
   virtual void correct(const avm_stamped_pose& measured) = 0;
+  // [API minor 4] Optional for the table, expected of every real mode: the defaults report
+  // AVM_ERROR_UNSUPPORTED, which the kernel treats as "no kinematic constraints".
+  virtual avm_preintegration preintegrate(int64_t from_ns, int64_t to_ns) {
+    (void)from_ns;
+    (void)to_ns;
+    throw Error(AVM_ERROR_UNSUPPORTED, "this fusion mode does not pre-integrate");
+  }
+  virtual avm_fusion_state state() const {
+    throw Error(AVM_ERROR_UNSUPPORTED, "this fusion mode does not report its state");
+  }
 
   static void fill_table(Table* table) {
     table->required_sensors = [](avm_instance* instance) -> uint32_t {
@@ -59,6 +70,15 @@ class FusionModePlugin : public Plugin {
                         avm_error* error) {
       return guard(error, [&] { family_of<FusionModePlugin>(instance).correct(*measured); });
     };
+    table->preintegrate = [](avm_instance* instance, int64_t from_ns, int64_t to_ns,
+                             avm_preintegration* out, avm_error* error) {
+      return guard(error, [&] {
+        *out = family_of<FusionModePlugin>(instance).preintegrate(from_ns, to_ns);
+      });
+    };
+    table->state = [](avm_instance* instance, avm_fusion_state* out, avm_error* error) {
+      return guard(error, [&] { *out = family_of<FusionModePlugin>(instance).state(); });
+    };
   }
 };
 
@@ -68,9 +88,16 @@ class MatcherPlugin : public Plugin {
   using Table = avm_matcher_table;
   using Plugin::Plugin;
 
+  // Copies the target (the view is borrowed) and builds what match_target searches.
+  virtual void set_target(const avm_point_cloud_view& target) = 0;
+  virtual avm_match_result match_target(const avm_point_cloud_view& source,
+                                        const avm_pose& T_target_source_guess) = 0;
   virtual avm_match_result match(const avm_point_cloud_view& source,
                                  const avm_point_cloud_view& target,
-                                 const avm_pose& T_target_source_guess) = 0;
+                                 const avm_pose& T_target_source_guess) {
+    set_target(target);
+    return match_target(source, T_target_source_guess);
+  }
 
   static void fill_table(Table* table) {
     table->match = [](avm_instance* instance, const avm_point_cloud_view* source,
@@ -78,6 +105,16 @@ class MatcherPlugin : public Plugin {
                       avm_match_result* out, avm_error* error) {
       return guard(error, [&] {
         *out = family_of<MatcherPlugin>(instance).match(*source, *target, *guess);
+      });
+    };
+    table->set_target = [](avm_instance* instance, const avm_point_cloud_view* target,
+                           avm_error* error) {
+      return guard(error, [&] { family_of<MatcherPlugin>(instance).set_target(*target); });
+    };
+    table->match_target = [](avm_instance* instance, const avm_point_cloud_view* source,
+                             const avm_pose* guess, avm_match_result* out, avm_error* error) {
+      return guard(error, [&] {
+        *out = family_of<MatcherPlugin>(instance).match_target(*source, *guess);
       });
     };
   }
@@ -144,8 +181,33 @@ class FusionMode {
     avm_error error{};
     throw_on_error(table_->correct(instance_, &measured, &error), error, "correct");
   }
+  // Throws Error(AVM_ERROR_UNSUPPORTED) for a mode built against API minor < 4 or one that
+  // does not provide the entry.
+  avm_preintegration preintegrate(int64_t from_ns, int64_t to_ns) const {
+    require_minor_4("preintegrate");
+    avm_preintegration out{};
+    avm_error error{};
+    throw_on_error(table_->preintegrate(instance_, from_ns, to_ns, &out, &error), error,
+                   "preintegrate");
+    return out;
+  }
+  avm_fusion_state state() const {
+    require_minor_4("state");
+    avm_fusion_state out{};
+    avm_error error{};
+    throw_on_error(table_->state(instance_, &out, &error), error, "state");
+    return out;
+  }
 
  private:
+  void require_minor_4(const char* what) const {
+    if (table_->api_minor < 4) {
+      throw Error(AVM_ERROR_UNSUPPORTED, std::string(what) + ": the fusion mode implements API " +
+                                             "minor " + std::to_string(table_->api_minor) +
+                                             " < 4");
+    }
+  }
+
   avm_instance* instance_;
   const avm_fusion_mode_table* table_;
 };
@@ -160,6 +222,19 @@ class Matcher {
     avm_error error{};
     throw_on_error(table_->match(instance_, &source, &target, &T_target_source_guess, &out, &error),
                    error, "match");
+    return out;
+  }
+  // [API minor 4]; a matcher built against an older minor is refused at load.
+  void set_target(const avm_point_cloud_view& target) const {
+    avm_error error{};
+    throw_on_error(table_->set_target(instance_, &target, &error), error, "set_target");
+  }
+  avm_match_result match_target(const avm_point_cloud_view& source,
+                                const avm_pose& T_target_source_guess) const {
+    avm_match_result out{};
+    avm_error error{};
+    throw_on_error(table_->match_target(instance_, &source, &T_target_source_guess, &out, &error),
+                   error, "match_target");
     return out;
   }
 
