@@ -83,3 +83,25 @@ if(TARGET garage_sim AND TARGET kannala_brandt)
   set_target_properties(avm_extraction_benchmark PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)
 endif()
+
+# The semantic ICP matchers, icp_point and icp_line (matcher_benchmark.cpp's header gives the
+# command).
+if(TARGET avm_matcher_core)
+  add_executable(avm_matcher_benchmark matcher_benchmark.cpp)
+  avm_set_warnings(avm_matcher_benchmark)
+  target_include_directories(avm_matcher_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(avm_matcher_benchmark PRIVATE avm_matcher_core benchmark::benchmark)
+  set_target_properties(avm_matcher_benchmark PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)
+endif()
+
+# The fusion modes (fusion_benchmark.cpp's header gives the command).
+if(TARGET avm_fusion_core AND TARGET avm_garage_sim_core)
+  add_executable(avm_fusion_benchmark fusion_benchmark.cpp)
+  avm_set_warnings(avm_fusion_benchmark)
+  target_include_directories(avm_fusion_benchmark PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(avm_fusion_benchmark PRIVATE avm_fusion_core avm_garage_sim_core
+                        benchmark::benchmark)
+  set_target_properties(avm_fusion_benchmark PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)
+endif()

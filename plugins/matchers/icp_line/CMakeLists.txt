@@ -1,0 +1,7 @@
+# SPDX-License-Identifier: Apache-2.0
+# Copyright 2026 The avm-slam Authors
+# The `icp_line` matcher: semantic ICP, point-to-line variant (plugins/matchers/core).
+avm_add_plugin(icp_line SOURCES icp_line_plugin.cpp LIBS avm_matcher_core
+               OUTPUT_DIRECTORY ${AVM_PLUGIN_OUTPUT_DIR}
+               INSTALL_DESTINATION ${AVM_PLUGIN_INSTALL_DIR})
+avm_set_warnings(icp_line)
