@@ -16,6 +16,9 @@ constexpr float kPaintLow = 0.4f;    // paint fraction below which a pixel is fl
 constexpr float kPaintHigh = 0.8f;   // ... and above which it is paint
 constexpr int kPaintPasses = 3;      // paint detection passes (wide paint needs more than one)
 constexpr float kMinWeight = 0.05f;  // normalized convolution: less floor support, no estimate
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kPolarArcPx =
+    2.0;  // [grid px] azimuth step of the polar images at the largest radius
 
 int odd_at_least_3(double px) { return std::max(3, 2 * static_cast<int>(std::lround(px / 2)) + 1); }
 
@@ -46,6 +49,10 @@ std::vector<std::string> validate(const SpecularOptions& o) {
   check(o.min_area_m2 >= 0, "min_area_m2: must be >= 0 m^2", &p);
   check(o.paint_gloss >= 0 && o.paint_gloss <= 1, "paint_gloss: must be in [0, 1]", &p);
   check(o.paint_contrast > 1 && o.paint_contrast <= 20, "paint_contrast: must be in (1, 20]", &p);
+  check(o.radial_window_m >= 0, "radial_window_m: must be >= 0 m", &p);
+  check(o.angular_window_deg >= 0 && o.angular_window_deg < 180,
+        "angular_window_deg: must be in [0, 180) deg", &p);
+  check(o.radial_close_m >= 0, "radial_close_m: must be >= 0 m", &p);
   check(o.invalid_level >= 0 && o.invalid_level < 255, "invalid_level: must be in [0, 254]", &p);
   if (o.floor_window_m > 0 && o.processing_resolution_m > 0) {
     check(o.floor_window_m >= 3 * o.processing_resolution_m,
@@ -83,6 +90,53 @@ SpecularLayerRemover::SpecularLayerRemover(const SpecularOptions& options,
   background_kernel_px_ = odd_at_least_3(options.background_window_m / res);
   smooth_sigma_px_ = options.smooth_sigma_m / res;
   min_area_px_ = options.min_area_m2 / (res * res);
+  radial_close_px_ = 2 * static_cast<int>(std::lround(0.5 * options.radial_close_m / res)) + 1;
+  radial_open_px_ = 2 * static_cast<int>(std::lround(0.5 * options.radial_window_m / res)) + 1;
+  if (options.radial_window_m > 0) {
+    // Polar maps about each camera's grid position: column = radius [grid px], row = azimuth,
+    // rows spaced at most one grid pixel apart at the largest radius.
+    const double sx = static_cast<double>(grid_.width) / geometry.width_px;
+    const double sy = static_cast<double>(grid_.height) / geometry.height_px;
+    for (const std::array<double, 2>& c : geometry.cameras_px) {
+      const cv::Point2f centre(static_cast<float>((c[0] + 0.5) * sx - 0.5),
+                               static_cast<float>((c[1] + 0.5) * sy - 0.5));
+      cameras_grid_.push_back(centre);
+      double radius = 2.0;
+      for (const cv::Point2f corner :
+           {cv::Point2f(0, 0), cv::Point2f(grid_.width, 0), cv::Point2f(0, grid_.height),
+            cv::Point2f(grid_.width, grid_.height)}) {
+        radius = std::max(radius, static_cast<double>(cv::norm(corner - centre)));
+      }
+      const int radii = static_cast<int>(std::ceil(radius)) + 1;
+      const int angles = std::max(8, static_cast<int>(std::ceil(2.0 * kPi * radius / kPolarArcPx)));
+      cv::Mat tx(angles, radii, CV_32F), ty(angles, radii, CV_32F);
+      for (int a = 0; a < angles; ++a) {
+        const double t = 2.0 * kPi * a / angles;
+        for (int r = 0; r < radii; ++r) {
+          tx.at<float>(a, r) = static_cast<float>(centre.x + r * std::cos(t));
+          ty.at<float>(a, r) = static_cast<float>(centre.y + r * std::sin(t));
+        }
+      }
+      cv::Mat fx(grid_, CV_32F), fy(grid_, CV_32F);
+      for (int v = 0; v < grid_.height; ++v) {
+        for (int u = 0; u < grid_.width; ++u) {
+          const double dx = u - centre.x, dy = v - centre.y;
+          double t = std::atan2(dy, dx);
+          if (t < 0) {
+            t += 2.0 * kPi;
+          }
+          fx.at<float>(v, u) = static_cast<float>(std::hypot(dx, dy));
+          fy.at<float>(v, u) = static_cast<float>(std::min(t / (2.0 * kPi) * angles, angles - 1.0));
+        }
+      }
+      angular_px_.push_back(
+          2 * static_cast<int>(std::lround(0.5 * options.angular_window_deg / 360.0 * angles)) + 1);
+      to_polar_x_.push_back(tx);
+      to_polar_y_.push_back(ty);
+      from_polar_x_.push_back(fx);
+      from_polar_y_.push_back(fy);
+    }
+  }
   for (int i = 0; i < 256; ++i) {
     to_linear_[i] = static_cast<float>(std::pow(i / 255.0, options.gamma));
   }
@@ -198,7 +252,12 @@ void SpecularLayerRemover::estimate_layers(const cv::Mat& bev) {
 
   // Background B (floor + flare): median of the paint-free image, smoothed; diffuse floor F:
   // opening of B with a `floor_window_m` square (flares are narrower), box-smoothed.
-  cv::medianBlur(grey_, median_, background_kernel_px_);
+  if (cameras_grid_.empty()) {
+    cv::medianBlur(grey_, median_, background_kernel_px_);
+  } else {
+    radial_background();
+    radial_.copyTo(median_);
+  }
   cv::GaussianBlur(median_, median_, cv::Size(0, 0), smooth_sigma_px_, smooth_sigma_px_,
                    cv::BORDER_REPLICATE);
   background_.create(grid_, CV_32F);
@@ -211,8 +270,21 @@ void SpecularLayerRemover::estimate_layers(const cv::Mat& bev) {
   }
   const cv::Mat square =
       cv::getStructuringElement(cv::MORPH_RECT, cv::Size(floor_kernel_px_, floor_kernel_px_));
-  cv::morphologyEx(background_, floor_, cv::MORPH_OPEN, square, cv::Point(-1, -1), 1,
-                   cv::BORDER_REPLICATE);
+  if (!cameras_grid_.empty() && options_.angular_window_deg > 0) {
+    cv::GaussianBlur(radial_floor_, median_, cv::Size(0, 0), smooth_sigma_px_, smooth_sigma_px_,
+                     cv::BORDER_REPLICATE);
+    floor_.create(grid_, CV_32F);
+    for (int v = 0; v < grid_.height; ++v) {
+      const uint8_t* m = median_.ptr<uint8_t>(v);
+      float* f = floor_.ptr<float>(v);
+      for (int u = 0; u < grid_.width; ++u) {
+        f[u] = to_linear_[m[u]];
+      }
+    }
+  } else {
+    cv::morphologyEx(background_, floor_, cv::MORPH_OPEN, square, cv::Point(-1, -1), 1,
+                     cv::BORDER_REPLICATE);
+  }
   cv::blur(floor_, floor_, box, cv::Point(-1, -1), cv::BORDER_REPLICATE);
   cv::min(floor_, background_, floor_);
   cv::max(floor_, kMinFloor, floor_);
@@ -222,6 +294,127 @@ void SpecularLayerRemover::estimate_layers(const cv::Mat& bev) {
     float* s = specular_.ptr<float>(v);
     for (int u = 0; u < grid_.width; ++u) {
       s[u] = ok[u] != 0 ? std::max(0.0f, s[u]) : 0.0f;
+    }
+  }
+}
+
+void SpecularLayerRemover::assign_owners() {
+  // The ego region: the unseen component under the cameras' centroid; its corners split the
+  // view into the four sectors of an AVM (DESIGN.md §1), each owned by the camera whose
+  // azimuth is nearest the sector's direction. Without one, the camera nearest in azimuth.
+  cv::Point2f centroid(0, 0);
+  for (const cv::Point2f& c : cameras_grid_) {
+    centroid += c * (1.0f / static_cast<float>(cameras_grid_.size()));
+  }
+  const int cu = std::clamp(static_cast<int>(std::lround(centroid.x)), 0, grid_.width - 1);
+  const int cv_ = std::clamp(static_cast<int>(std::lround(centroid.y)), 0, grid_.height - 1);
+  std::vector<float> corner_angles;
+  cv::Point2f centre = centroid;
+  if (valid_.at<uint8_t>(cv_, cu) == 0) {
+    cv::compare(valid_, 0, dilated_, cv::CMP_EQ);
+    const int n =
+        cv::connectedComponentsWithStats(dilated_, labels_, stats_, centroids_, 4, CV_32S);
+    const int id = labels_.at<int32_t>(cv_, cu);
+    if (id > 0 && id < n) {
+      const float x0 = static_cast<float>(stats_.at<int32_t>(id, cv::CC_STAT_LEFT)) - 0.5f;
+      const float y0 = static_cast<float>(stats_.at<int32_t>(id, cv::CC_STAT_TOP)) - 0.5f;
+      const float x1 = x0 + static_cast<float>(stats_.at<int32_t>(id, cv::CC_STAT_WIDTH));
+      const float y1 = y0 + static_cast<float>(stats_.at<int32_t>(id, cv::CC_STAT_HEIGHT));
+      if (x0 > 0 && y0 > 0 && x1 < grid_.width - 1 && y1 < grid_.height - 1) {
+        centre = cv::Point2f(0.5f * (x0 + x1), 0.5f * (y0 + y1));
+        // Corners in increasing azimuth (image axes, atan2(dv, du)).
+        corner_angles = {
+            std::atan2(y0 - centre.y, x1 - centre.x), std::atan2(y1 - centre.y, x1 - centre.x),
+            std::atan2(y1 - centre.y, x0 - centre.x), std::atan2(y0 - centre.y, x0 - centre.x)};
+      }
+    }
+  }
+  const size_t n_cam = cameras_grid_.size();
+  std::vector<float> cam_angles(n_cam);
+  for (size_t c = 0; c < n_cam; ++c) {
+    cam_angles[c] = std::atan2(cameras_grid_[c].y - centre.y, cameras_grid_[c].x - centre.x);
+  }
+  auto nearest_camera = [&](float angle) {
+    int best = 0;
+    float best_d = 10.0f;
+    for (size_t c = 0; c < n_cam; ++c) {
+      const float d =
+          std::abs(std::remainder(angle - cam_angles[c], 2.0f * static_cast<float>(kPi)));
+      if (d < best_d) {
+        best_d = d;
+        best = static_cast<int>(c);
+      }
+    }
+    return best;
+  };
+  // Sector k spans corner k to corner k + 1 (azimuth increasing); its direction is its
+  // bisector. Sector 3 (from the top-left corner, through −π, to the top-right) wraps.
+  std::array<int, 4> sector_owner{};
+  if (!corner_angles.empty()) {
+    for (int k = 0; k < 4; ++k) {
+      const float a = corner_angles[k];
+      float b = corner_angles[(k + 1) % 4];
+      if (b < a) {
+        b += 2.0f * static_cast<float>(kPi);
+      }
+      sector_owner[k] = nearest_camera(0.5f * (a + b));
+    }
+  }
+  owner_.create(grid_, CV_8U);
+  for (int v = 0; v < grid_.height; ++v) {
+    uint8_t* o = owner_.ptr<uint8_t>(v);
+    for (int u = 0; u < grid_.width; ++u) {
+      const float angle =
+          std::atan2(static_cast<float>(v) - centre.y, static_cast<float>(u) - centre.x);
+      if (corner_angles.empty()) {
+        o[u] = static_cast<uint8_t>(nearest_camera(angle));
+        continue;
+      }
+      int k = 3;
+      for (int j = 0; j < 3; ++j) {
+        if (angle >= corner_angles[j] && angle < corner_angles[j + 1]) {
+          k = j;
+        }
+      }
+      o[u] = static_cast<uint8_t>(sector_owner[k]);
+    }
+  }
+}
+
+void SpecularLayerRemover::radial_background() {
+  assign_owners();
+  radial_.create(grid_, CV_8U);
+  radial_.setTo(0);
+  radial_floor_.create(grid_, CV_8U);
+  radial_floor_.setTo(0);
+  const cv::Mat close = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(radial_close_px_, 1));
+  const cv::Mat open = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(radial_open_px_, 1));
+  for (size_t c = 0; c < cameras_grid_.size(); ++c) {
+    cv::compare(owner_, static_cast<double>(c), dilated_, cv::CMP_EQ);
+    if (cv::countNonZero(dilated_) == 0) {
+      continue;
+    }
+    cv::remap(grey_, polar_, to_polar_x_[c], to_polar_y_[c], cv::INTER_LINEAR,
+              cv::BORDER_REPLICATE);
+    if (radial_close_px_ > 1) {
+      cv::morphologyEx(polar_, polar_, cv::MORPH_CLOSE, close, cv::Point(-1, -1), 1,
+                       cv::BORDER_REPLICATE);
+    }
+    if (radial_open_px_ > 1) {
+      cv::morphologyEx(polar_, polar_, cv::MORPH_OPEN, open, cv::Point(-1, -1), 1,
+                       cv::BORDER_REPLICATE);
+    }
+    cv::remap(polar_, radial_all_, from_polar_x_[c], from_polar_y_[c], cv::INTER_LINEAR,
+              cv::BORDER_REPLICATE);
+    radial_all_.copyTo(radial_, dilated_);
+    if (angular_px_[c] > 1) {
+      // Streaks are narrow across the azimuth, the lamps' diffuse glow is not.
+      cv::morphologyEx(polar_, polar_floor_, cv::MORPH_OPEN,
+                       cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, angular_px_[c])),
+                       cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
+      cv::remap(polar_floor_, radial_all_, from_polar_x_[c], from_polar_y_[c], cv::INTER_LINEAR,
+                cv::BORDER_REPLICATE);
+      radial_all_.copyTo(radial_floor_, dilated_);
     }
   }
 }

@@ -17,10 +17,22 @@
 //           whose grey differs from the median of a `paint_window_m` window by more than
 //           paint_ratio × the flare-free grey level (a grey opening of floor_window_m); found in
 //           a few passes, each against the median of the image with the paint so far replaced;
-//   B       the background (floor + flare): median of the paint-free grey over
-//           `background_window_m`, Gaussian-smoothed (σ smooth_sigma_m), in linear units;
-//   F       the diffuse floor: an opening of B with a `floor_window_m` square (flares are
-//           narrower), box-smoothed, at most B;
+//   B       the background (floor + flare), Gaussian-smoothed (σ smooth_sigma_m), in linear
+//           units. Radial cue (radial_window_m > 0 and the cameras' BEV positions given): a
+//           flare streaks along its camera's rays, paint crosses them. Each grid cell belongs to
+//           one camera, as an AVM stitches: the ego region (the unseen component under the
+//           cameras' centroid) is split into four sectors by the diagonals through its corners,
+//           each owned by the camera nearest in azimuth to the sector's bisector (without an ego
+//           region, the camera nearest in azimuth). Per camera, the paint-free grey is resampled
+//           in polar coordinates (r, θ) about the camera (one grid pixel per step in r, at most
+//           one per step in θ at the largest radius), optionally closed along r over
+//           radial_close_m, then opened along r over radial_window_m (removes what is shorter
+//           along the ray: paint crossing it; keeps the streak), and mapped back. Without the
+//           radial cue: the median of the paint-free grey over `background_window_m`;
+//   F       the diffuse floor, box-smoothed, at most B: with the radial cue, B opened across the
+//           azimuth over angular_window_deg in the same polar images (streaks are narrow in θ,
+//           the lamps' diffuse glow is not), smoothed like B; otherwise B opened with a
+//           `floor_window_m` square (flares are narrower);
 //   S       B − F, kept in the connected regions where S > flare_ratio · F that reach
 //           seed_ratio · F, cover min_area_m2 and whose boundary does not run mostly along sharp
 //           edges; grown and feathered;
@@ -50,12 +62,15 @@ struct SpecularOptions {
   double processing_resolution_m = 0.04;  // [m/px] grid of the floor and specular estimates
   double gamma = 2.0;                     // camera encoding: value = 255 · linear^(1/gamma)
   double floor_window_m = 1.6;            // [m] side of the opening of B giving the floor F
-  double smooth_sigma_m = 0.2;            // [m] σ of the background's smoothing
+  double smooth_sigma_m = 0.15;           // [m] σ of the background's smoothing
   double edge_ratio = 0.1;                // sharp edge: |lin − blur| > edge_ratio · blur
   double edge_radius_m = 0.28;            // [m] paint is sought this close to a sharp edge
   double paint_window_m = 1.0;            // [m] median window against which paint is found
   double paint_ratio = 0.12;              // paint: grey > (1 + ratio) · median + 2
   double background_window_m = 0.6;       // [m] median window of the paint-free background
+  double radial_window_m = 1.0;           // [m] radial opening of the background (0 = off)
+  double radial_close_m = 0.0;            // [m] radial closing before it (0 = off)
+  double angular_window_deg = 30.0;       // [deg] floor: angular opening of B (0 = square)
   double flare_ratio = 0.08;              // flare where specular > flare_ratio · diffuse (*)
   double seed_ratio = 0.3;                // a kept flare region reaches S > seed_ratio · F
   double max_sharp_fraction = 0.8;        // regions whose boundary is more sharp-edged: paint
@@ -66,7 +81,9 @@ struct SpecularOptions {
   int invalid_level = 8;                  // [grey] pixels with every channel <= this are unseen
   // (*) The simulator's ground truth uses 0.2; the estimate S runs low where broad glow is
   // folded into F, so the default is lower. Defaults tuned on sim_small.yaml seeds 3 and 5 for
-  // the classical segmenter's mIoU on flare-heavy frames.
+  // the classical segmenter's mIoU on flare-heavy frames; smooth_sigma_m, radial_close_m and
+  // angular_window_deg then on the demo configuration's seeds 11-13 (the layouts of
+  // scripts/frontend_results.py), for the share of the segmentation gap closed.
 };
 
 // Every problem with `options`, each naming its field; empty when valid.
@@ -77,7 +94,7 @@ struct SpecularGeometry {
   int width_px = 0;
   int height_px = 0;
   double metres_per_pixel = 0.0;  // [m/px]
-  // [px] each camera's (u, v) in the BEV; kept for the radial cue, not used by the estimate yet
+  // [px] each camera's (u, v) in the BEV (the radial cue); empty: no radial cue
   std::vector<std::array<double, 2>> cameras_px;
 };
 
@@ -109,6 +126,11 @@ class SpecularLayerRemover {
   // Components of `mask` (labels_) with, per label, whether it reaches S > seed · F (seed_),
   // its boundary cells (boundary_count_) and those on `edge` (sharp_count_); keep_ zeroed.
   void label_regions(const cv::Mat& mask, const cv::Mat& edge, float seed);
+  // Radial background: per camera, the paint-free grey in polar coordinates about the camera's
+  // BEV position, closed then opened along the radius; each cell takes its owner camera's.
+  void radial_background();
+  // owner_ (CV_8U, camera index per grid cell) from the ego region and the cameras' azimuths.
+  void assign_owners();
 
   SpecularOptions options_;
   SpecularGeometry geometry_;
@@ -127,6 +149,11 @@ class SpecularLayerRemover {
       specular_, specular_kept_, candidates_, labels_, stats_, centroids_, specular_full_,
       floor_full_, near_edge_, boundary_, paint_, grey_full_, grey_, median_, background_, clean_,
       dilated_, level_;
+  std::vector<cv::Mat> to_polar_x_, to_polar_y_, from_polar_x_, from_polar_y_;
+  std::vector<cv::Point2f> cameras_grid_;
+  int radial_close_px_ = 1, radial_open_px_ = 1;
+  std::vector<int> angular_px_;
+  cv::Mat owner_, radial_floor_, polar_floor_, polar_, polar_work_, radial_, radial_all_;
   std::vector<uint8_t> keep_;
   std::vector<int> seed_;
   std::vector<int> boundary_count_;

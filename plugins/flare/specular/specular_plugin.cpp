@@ -31,6 +31,9 @@ SpecularOptions options_from(const avm::sdk::Params& p) {
   o.paint_window_m = p.get_double("paint_window_m");
   o.paint_ratio = p.get_double("paint_ratio");
   o.background_window_m = p.get_double("background_window_m");
+  o.radial_window_m = p.get_double("radial_window_m");
+  o.radial_close_m = p.get_double("radial_close_m");
+  o.angular_window_deg = p.get_double("angular_window_deg");
   o.flare_ratio = p.get_double("flare_ratio");
   o.seed_ratio = p.get_double("seed_ratio");
   o.max_sharp_fraction = p.get_double("max_sharp_fraction");
@@ -111,6 +114,17 @@ class SpecularFlareRemover final : public avm::sdk::FlareRemoverPlugin {
          ParamSpec::Double("background_window_m", d.background_window_m, "m",
                            "median window estimating the paint-free floor + flare background")
              .range(0.05, 10.0),
+         ParamSpec::Double("radial_window_m", d.radial_window_m, "m",
+                           "background: opening along each camera's rays (flares streak along "
+                           "them, paint crosses them); 0 = a square median instead")
+             .range(0.0, 10.0),
+         ParamSpec::Double("radial_close_m", d.radial_close_m, "m",
+                           "closing along the rays before that opening (fills dark dips); 0 = off")
+             .range(0.0, 2.0),
+         ParamSpec::Double("angular_window_deg", d.angular_window_deg, "deg",
+                           "floor: opening of the background across each camera's azimuth "
+                           "(streaks are narrow in azimuth); 0 = the square of floor_window_m")
+             .range(0.0, 179.0),
          ParamSpec::Double("flare_ratio", d.flare_ratio, "",
                            "flare where the specular term exceeds this fraction of the diffuse")
              .range(0.01, 10.0),

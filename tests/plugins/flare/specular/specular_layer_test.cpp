@@ -115,7 +115,52 @@ TEST(SpecularLayerRemover, SubtractsPartOfTheStreakAndKeepsPaint) {
   // H5's revision (median background, opening floor, full subtraction; build/h5/tests/
   // specular_layer_test): IoU 0.651, error 35.9 -> 26.1 grey (27 % less), distant stripe changed
   // by 0.000 grey. The error bound above (0.79 x) still holds; the others are looser than H5's.
+  // Flare's revision (radial background, angular floor; build/flare/tests/specular_layer_test):
+  // IoU 0.628, error 35.94 -> 25.79 grey (28 % less), distant stripe changed by 0.000 grey. IoU
+  // bound 0.628 - 20 % of (1 - 0.628); the error bound (0.79 x) is tighter than 1.25 x 25.79.
+  EXPECT_GT(iou, 0.55);
   EXPECT_LT(paint_change, 8.4);
+}
+
+// The radial cue: the streak runs along the camera's ray (camera at (120, 0)) and the slot line
+// crosses it. Opened along the rays, the background passes over the line's crossing, where a
+// square median of paint-replaced grey sees the line; the floor is opened across the azimuth.
+// Against the square estimate (radial_window_m = 0, angular_window_deg = 0): the error on the
+// lit paint and on the whole streak, printed; bounded as measured below.
+TEST(SpecularLayerRemover, RadialCueOnARadialStreak) {
+  const Synthetic s = make_synthetic();
+  SpecularOptions square;
+  square.radial_window_m = 0.0;
+  square.angular_window_deg = 0.0;
+  SpecularLayerRemover radial_remover(SpecularOptions{}, geometry());
+  SpecularLayerRemover square_remover(square, geometry());
+  radial_remover.remove(s.flared);
+  square_remover.remove(s.flared);
+  const cv::Mat lit_paint = s.paint & s.truth_mask;
+  const double before = mean_abs_diff(s.flared, s.flare_free, s.truth_mask);
+  const double radial = mean_abs_diff(radial_remover.cleaned(), s.flare_free, s.truth_mask);
+  const double plain = mean_abs_diff(square_remover.cleaned(), s.flare_free, s.truth_mask);
+  const double paint_before = mean_abs_diff(s.flared, s.flare_free, lit_paint);
+  const double paint_radial = mean_abs_diff(radial_remover.cleaned(), s.flare_free, lit_paint);
+  const double paint_plain = mean_abs_diff(square_remover.cleaned(), s.flare_free, lit_paint);
+  std::printf(
+      "error in flare %.2f grey: radial %.2f, square %.2f; on lit paint %.2f: radial "
+      "%.2f, square %.2f\n",
+      before, radial, plain, paint_before, paint_radial, paint_plain);
+  // Measured when this test landed (build/flare/tests/specular_layer_test): streak 35.94 ->
+  // radial 25.79, square 24.74 grey (the square opening clips less of this lone streak); lit
+  // paint 20.38 -> radial 8.73, square 9.37 grey. Bounds: radial below square on the lit paint,
+  // and 1.25 x the measured radial figures.
+  EXPECT_LT(paint_radial, paint_plain);
+  EXPECT_LT(paint_radial, 1.25 * 8.73);
+  EXPECT_LT(radial, 1.25 * 25.79);
+  // Without cameras the remover falls back to the square estimate, byte for byte.
+  SpecularGeometry no_cameras = geometry();
+  no_cameras.cameras_px.clear();
+  SpecularLayerRemover fallback(SpecularOptions{}, no_cameras);
+  fallback.remove(s.flared);
+  EXPECT_EQ(cv::norm(fallback.cleaned(), square_remover.cleaned(), cv::NORM_INF), 0.0);
+  EXPECT_EQ(cv::norm(fallback.mask(), square_remover.mask(), cv::NORM_INF), 0.0);
 }
 
 TEST(SpecularLayerRemover, RerunIsIdentical) {
@@ -148,6 +193,8 @@ TEST(SpecularLayerRemover, ValidationNamesEveryBadOption) {
   o.gamma = 0.5;
   o.seed_ratio = 0.01;
   o.paint_gloss = 2.0;
+  o.angular_window_deg = 180.0;
+  o.radial_window_m = -1.0;
   try {
     SpecularLayerRemover remover(o, geometry());
     FAIL() << "bad options were accepted";
@@ -156,6 +203,8 @@ TEST(SpecularLayerRemover, ValidationNamesEveryBadOption) {
     EXPECT_NE(what.find("gamma"), std::string::npos) << what;
     EXPECT_NE(what.find("seed_ratio"), std::string::npos) << what;
     EXPECT_NE(what.find("paint_gloss"), std::string::npos) << what;
+    EXPECT_NE(what.find("angular_window_deg"), std::string::npos) << what;
+    EXPECT_NE(what.find("radial_window_m"), std::string::npos) << what;
   }
   EXPECT_TRUE(avm::flare::validate(SpecularOptions{}).empty());
 }

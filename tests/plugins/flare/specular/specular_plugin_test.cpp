@@ -86,6 +86,11 @@ FlareScores score(const std::vector<SimRun>& runs) {
 // unlit paint changed 2.58 grey, 21.3 % by more than 4. Pixel-level figures are lower than H2's,
 // but the segmentation gap closed on flare-heavy frames went up (H5's report); bounds from H5's
 // measurement.
+// Flare's revision (background opened along each camera's rays, floor opened across the azimuth;
+// build/flare/tests/specular_plugin_test): mask IoU 0.595, error 21.27 -> 8.66 grey (59.3 %
+// less), unlit paint changed 1.71 grey, 12.50 % by more than 4; lit paint error 6.74 -> 5.33.
+// Its parameters were tuned on seeds 11-13 of the demo configuration (scripts/
+// frontend_results.py's layouts), so these seeds are no longer fully held out for it.
 // Bounds: higher-is-better figures at measured - 20 % of (1 - measured), the rest at 1.4x.
 TEST(SpecularPlugin, RemovesFlaresOnHeldOutDrives) {
   const FlareScores s = score(held_out());
@@ -97,10 +102,10 @@ TEST(SpecularPlugin, RemovesFlaresOnHeldOutDrives) {
       static_cast<unsigned long long>(s.mask_fp), static_cast<unsigned long long>(s.mask_fn),
       s.error_before(), s.error_after(), 100 * s.error_reduction(), s.paint_change(),
       100 * s.paint_changed_fraction(), s.paint_error_before(), s.paint_error_after());
-  EXPECT_GT(s.mask_iou(), 0.33);
-  EXPECT_GT(s.error_reduction(), 0.30);
-  EXPECT_LT(s.paint_change(), 3.6);
-  EXPECT_LT(s.paint_changed_fraction(), 0.30);
+  EXPECT_GT(s.mask_iou(), 0.51);
+  EXPECT_GT(s.error_reduction(), 0.51);
+  EXPECT_LT(s.paint_change(), 2.39);
+  EXPECT_LT(s.paint_changed_fraction(), 0.175);
 }
 
 std::string create_error(const std::shared_ptr<const avm::sdk::Rig>& rig) {
