@@ -18,6 +18,16 @@ function(avm_test_plugin name dir)
   target_compile_definitions(${name} PRIVATE ${ARG_DEFINES})
 endfunction()
 
+# avm_test_plugin_copy(<name> <dir> <of>): lib<name>.so in <dir>, a byte copy of target <of>
+# (the same plugin found under another file name or folder), built without compiling again.
+function(avm_test_plugin_copy name dir of)
+  add_custom_command(OUTPUT ${_out}/${dir}/lib${name}.so
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${_out}/${dir}
+    COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:${of}> ${_out}/${dir}/lib${name}.so
+    DEPENDS ${of} VERBATIM)
+  add_custom_target(${name} ALL DEPENDS ${_out}/${dir}/lib${name}.so)
+endfunction()
+
 avm_test_plugin(test_pinhole good SOURCES test_camera.cpp)
 avm_test_plugin(test_shifted_camera good SOURCES test_composite_camera.cpp)
 avm_test_plugin(test_threshold_segmenter good SOURCES test_segmenter.cpp)
@@ -34,7 +44,7 @@ avm_test_plugin(test_stripped_source stripped_src SOURCES test_camera.cpp
 add_custom_target(test_stripped ALL DEPENDS ${_out}/stripped/libtest_stripped.so)
 
 avm_test_plugin(test_dup_a broken SOURCES test_camera.cpp DEFINES TEST_PLUGIN_NAME="dup_camera")
-avm_test_plugin(test_dup_b broken SOURCES test_camera.cpp DEFINES TEST_PLUGIN_NAME="dup_camera")
+avm_test_plugin_copy(test_dup_b broken test_dup_a)
 avm_test_plugin(test_good_in_broken broken SOURCES test_camera.cpp
                 DEFINES TEST_PLUGIN_NAME="survivor_camera")
 avm_test_plugin(test_throwing_ctor broken SOURCES test_camera.cpp
@@ -55,10 +65,9 @@ file(WRITE ${_out}/broken/libtext_file.so "this is not a shared object\n")
 avm_test_plugin(test_static_segfault crashing SOURCES broken_plugin.cpp
                 DEFINES BROKEN_STATIC_SEGFAULT)
 avm_test_plugin(test_static_throw crashing SOURCES broken_plugin.cpp DEFINES BROKEN_STATIC_THROW)
-avm_test_plugin(test_survivor_crashing crashing SOURCES test_camera.cpp
-                DEFINES TEST_PLUGIN_NAME="survivor_camera")
+avm_test_plugin_copy(test_survivor_crashing crashing test_good_in_broken)
 
-avm_test_plugin(test_shadow_pinhole shadow SOURCES test_camera.cpp)
+avm_test_plugin_copy(test_shadow_pinhole shadow test_pinhole)
 
 add_custom_target(avm_test_plugins DEPENDS
   test_pinhole test_shifted_camera test_threshold_segmenter test_newer_minor test_stripped
