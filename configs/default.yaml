@@ -37,7 +37,7 @@ runtime:
   realtime_rate: 1.0       # realtime mode: playback speed (2.0 = twice real time)
 
 fusion:                    # odometry from IMU, wheels or both (the fusion-mode plugin)
-  plugin: ""               # imu_wheel once built
+  plugin: imu_wheel        # wheel | imu | imu_wheel (EKF: gyro drives, wheels measure)
   params: {}
 
 frontend:                  # the perception chain (docs/frontend.md)
@@ -51,16 +51,24 @@ frontend:                  # the perception chain (docs/frontend.md)
     plugin: classical
     params:
       scale: 0.25          # segment at 1/4 resolution: 4.2 cm/px on the demo's 1.05 cm/px BEV
-  matcher:                 # frame-to-submap registration of semantic points
-    plugin: ""
+  matcher:                 # frame-to-local-map registration of semantic points
+    plugin: icp_line       # icp_line (point-to-line) | icp_point; "" = the prediction alone
     params: {}
-  keyframe:                # a new keyframe when any trigger fires
-    min_distance_m: 0.5    # [m] travel since the last keyframe
-    min_rotation_deg: 10.0 # [deg] turning since the last keyframe
-    max_interval_s: 2.0    # [s] data time since the last keyframe; 0 = off
+  keyframe:                # a keyframe when the frame shows enough new markings, or a fallback
+    min_difference: 0.5    # fraction of the frame's 10 cm class cells the last keyframe lacks
+    cell_size_m: 0.1       # [m] class-aware occupancy cell
+    min_points: 50         # fewer semantic points: compare the BEV footprints instead
+    max_translation_m: 5.0 # [m] fallback: travel since the last keyframe
+    max_rotation_deg: 30.0 # [deg] fallback: turning since the last keyframe
+    max_interval_s: 5.0    # [s] fallback: data time since the last keyframe; 0 = off
+  tracking:                # in odom: the fusion prediction refined by the matcher
+    local_map_keyframes: 10  # recent keyframes the matcher registers each frame against
+    min_match_points: 30     # fewer points (after the voxel filter): the prediction stands
+    voxel_m: 0.1             # [m] per-class voxel filter of frame and local map; 0 = off
   extraction:              # semantic points from the labelled BEV (paper Eq. 3, 4)
     pixel_stride: 2        # [px] every n-th BEV pixel in u and v
     max_points: 20000      # per frame; thinned evenly beyond it
+    skip_flare_pixels: true  # pixels the flare remover marks as flare give no point
 
 backend:
   loop_detector:           # loop closure between submaps: ordinary | spq

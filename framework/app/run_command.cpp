@@ -165,6 +165,16 @@ int run(const RunOptions& options) {
               << "\n";
     std::cout << "accuracy: " << eval::to_string(eval::evaluate_run_perception(run.path())) << "\n";
   }
+  if (!report.tracking.is_null()) {
+    const nlohmann::json& t = report.tracking;
+    std::cout << "tracking: " << t["frames"].get<int64_t>() << " frames, "
+              << t["matched"].get<int64_t>() << " matched by "
+              << (t["matcher"].get<std::string>().empty() ? std::string("no matcher")
+                                                          : t["matcher"].get<std::string>())
+              << " (" << t["degenerate"].get<int64_t>() << " degenerate), "
+              << t["keyframes"].get<int64_t>() << " keyframes; mean match score "
+              << std::round(t["mean_score"].get<double>() * 1000.0) / 1000.0 << "\n";
+  }
   if (c.fusion.enabled()) {
     std::cout << "accuracy: " << eval::to_string(eval::evaluate_run_accuracy(run.path())) << "\n";
   } else {

@@ -20,7 +20,7 @@ std::vector<std::string> stages_not_built(const config::Config& c) {
       {"flare removal", &c.frontend.flare_remover},
       {"segmentation", &c.frontend.segmenter},
       {"semantic ICP", &c.frontend.matcher},
-      {"keyframes and submaps", nullptr},
+      {"submaps", nullptr},
       {"loop detection", &c.backend.loop_detector},
       {"pose graph", nullptr},
       {"DDS output", nullptr},

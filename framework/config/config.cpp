@@ -44,18 +44,25 @@ bool operator==(const RuntimeOptions& a, const RuntimeOptions& b) {
 }
 
 bool operator==(const KeyframeOptions& a, const KeyframeOptions& b) {
-  return a.min_distance_m == b.min_distance_m && a.min_rotation_deg == b.min_rotation_deg &&
-         a.max_interval_s == b.max_interval_s;
+  return a.min_difference == b.min_difference && a.cell_size_m == b.cell_size_m &&
+         a.min_points == b.min_points && a.max_translation_m == b.max_translation_m &&
+         a.max_rotation_deg == b.max_rotation_deg && a.max_interval_s == b.max_interval_s;
+}
+
+bool operator==(const TrackingOptions& a, const TrackingOptions& b) {
+  return a.local_map_keyframes == b.local_map_keyframes &&
+         a.min_match_points == b.min_match_points && a.voxel_m == b.voxel_m;
 }
 
 bool operator==(const ExtractionOptions& a, const ExtractionOptions& b) {
-  return a.pixel_stride == b.pixel_stride && a.max_points == b.max_points;
+  return a.pixel_stride == b.pixel_stride && a.max_points == b.max_points &&
+         a.skip_flare_pixels == b.skip_flare_pixels;
 }
 
 bool operator==(const FrontendOptions& a, const FrontendOptions& b) {
   return a.stitcher == b.stitcher && a.flare_remover == b.flare_remover &&
          a.segmenter == b.segmenter && a.matcher == b.matcher && a.keyframe == b.keyframe &&
-         a.extraction == b.extraction;
+         a.tracking == b.tracking && a.extraction == b.extraction;
 }
 
 bool operator==(const SubmapOptions& a, const SubmapOptions& b) {

@@ -50,15 +50,30 @@ struct RuntimeOptions {
   double realtime_rate = 1.0;        // realtime: playback speed (2.0 = twice real time)
 };
 
+// The keyframe filter (frontend/keyframe_filter.h): a keyframe when the fraction of the frame's
+// class-aware cells new to the last keyframe exceeds min_difference, or after a fallback.
 struct KeyframeOptions {
-  double min_distance_m = 0.5;     // a keyframe after this much travel [m]
-  double min_rotation_deg = 10.0;  // ... or this much turning [deg]
-  double max_interval_s = 2.0;     // ... or this much data time [s]; 0 = no time trigger
+  double min_difference = 0.5;     // fraction of the frame's occupied cells new to the keyframe
+  double cell_size_m = 0.1;        // class-aware occupancy cell [m]
+  int min_points = 50;             // fewer points: the BEV footprints are compared instead
+  double max_translation_m = 5.0;  // fallback: travel since the last keyframe [m]
+  double max_rotation_deg = 30.0;  // fallback: turning since the last keyframe [deg]
+  double max_interval_s = 5.0;     // fallback: data time [s]; 0 = no time trigger
+};
+
+// Tracking in odom (frontend/tracker.h).
+struct TrackingOptions {
+  int local_map_keyframes = 10;  // recent keyframes whose points the matcher registers against
+  int min_match_points = 30;     // fewer points in a frame (after the voxel filter): no match
+  double voxel_m = 0.1;          // per-class voxel filter of frame and local map [m]; 0 = off
 };
 
 struct ExtractionOptions {
   int pixel_stride = 2;    // semantic points from every n-th BEV pixel in u and v
   int max_points = 20000;  // per frame, thinned evenly beyond this
+  // Pixels the flare remover marks as flare give no point: a removed flare leaves residue
+  // that moves with the vehicle, which registration would follow.
+  bool skip_flare_pixels = true;
 };
 
 struct FrontendOptions {
@@ -67,6 +82,7 @@ struct FrontendOptions {
   PluginSlot segmenter;      // BEV → class labels (family segmenter)
   PluginSlot matcher;        // frame-to-submap registration (family matcher)
   KeyframeOptions keyframe;
+  TrackingOptions tracking;
   ExtractionOptions extraction;
 };
 

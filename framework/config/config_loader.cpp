@@ -101,12 +101,20 @@ Config config_of(const DocNode& e) {
   c.frontend.segmenter = slot_of(map_at(fe, "segmenter"));
   c.frontend.matcher = slot_of(map_at(fe, "matcher"));
   const DocNode& kf = map_at(fe, "keyframe");
-  c.frontend.keyframe.min_distance_m = double_at(kf, "min_distance_m");
-  c.frontend.keyframe.min_rotation_deg = double_at(kf, "min_rotation_deg");
+  c.frontend.keyframe.min_difference = double_at(kf, "min_difference");
+  c.frontend.keyframe.cell_size_m = double_at(kf, "cell_size_m");
+  c.frontend.keyframe.min_points = static_cast<int>(int_at(kf, "min_points"));
+  c.frontend.keyframe.max_translation_m = double_at(kf, "max_translation_m");
+  c.frontend.keyframe.max_rotation_deg = double_at(kf, "max_rotation_deg");
   c.frontend.keyframe.max_interval_s = double_at(kf, "max_interval_s");
+  const DocNode& tr = map_at(fe, "tracking");
+  c.frontend.tracking.local_map_keyframes = static_cast<int>(int_at(tr, "local_map_keyframes"));
+  c.frontend.tracking.min_match_points = static_cast<int>(int_at(tr, "min_match_points"));
+  c.frontend.tracking.voxel_m = double_at(tr, "voxel_m");
   const DocNode& ex = map_at(fe, "extraction");
   c.frontend.extraction.pixel_stride = static_cast<int>(int_at(ex, "pixel_stride"));
   c.frontend.extraction.max_points = static_cast<int>(int_at(ex, "max_points"));
+  c.frontend.extraction.skip_flare_pixels = bool_at(ex, "skip_flare_pixels");
 
   const DocNode& be = map_at(e, "backend");
   c.backend.loop_detector = slot_of(map_at(be, "loop_detector"));

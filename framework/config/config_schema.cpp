@@ -26,6 +26,7 @@ Field build() {
   const Config d;
   const RuntimeOptions& rt = d.runtime;
   const KeyframeOptions& kf = d.frontend.keyframe;
+  const TrackingOptions& tr = d.frontend.tracking;
   const ExtractionOptions& ex = d.frontend.extraction;
   const SubmapOptions& sm = d.backend.submap;
   const PoseGraphOptions& pg = d.backend.pose_graph;
@@ -89,23 +90,51 @@ Field build() {
                plugin_slot_field("matcher", AVM_FAMILY_MATCHER,
                                  "frame-to-submap registration of semantic points"),
                section_field(
-                   "keyframe", "keyframe filter: a new keyframe when any trigger fires",
-                   {value_field(ParamSpec::Double("min_distance_m", kf.min_distance_m, "m",
-                                                  "travel since the last keyframe")
-                                    .range(0.0, 100.0)),
-                    value_field(ParamSpec::Double("min_rotation_deg", kf.min_rotation_deg, "deg",
-                                                  "turning since the last keyframe")
+                   "keyframe",
+                   "keyframe filter: new marking cells beyond min_difference, or a fallback",
+                   {value_field(ParamSpec::Double("min_difference", kf.min_difference, "",
+                                                  "fraction of the frame's class-aware cells "
+                                                  "the last keyframe does not contain")
+                                    .range(0.0, 0.999)),
+                    value_field(ParamSpec::Double("cell_size_m", kf.cell_size_m, "m",
+                                                  "class-aware occupancy cell")
+                                    .range(0.01, 10.0)),
+                    value_field(ParamSpec::Int("min_points", kf.min_points, "",
+                                               "fewer semantic points: compare BEV footprints")
+                                    .range(0, 10000000)),
+                    value_field(ParamSpec::Double("max_translation_m", kf.max_translation_m, "m",
+                                                  "fallback: travel since the last keyframe")
+                                    .range(0.01, 1000.0)),
+                    value_field(ParamSpec::Double("max_rotation_deg", kf.max_rotation_deg, "deg",
+                                                  "fallback: turning since the last keyframe")
                                     .range(0.0, 180.0)),
                     value_field(ParamSpec::Double("max_interval_s", kf.max_interval_s, "s",
-                                                  "data time since the last keyframe; 0 = off")
+                                                  "fallback: data time since the last keyframe; "
+                                                  "0 = off")
                                     .range(0.0, 3600.0))}),
+               section_field(
+                   "tracking", "tracking in odom: prediction refined by the matcher",
+                   {value_field(ParamSpec::Int("local_map_keyframes", tr.local_map_keyframes, "",
+                                               "recent keyframes the matcher registers against")
+                                    .range(1, 1000)),
+                    value_field(ParamSpec::Int("min_match_points", tr.min_match_points, "",
+                                               "fewer points in a frame: the prediction stands")
+                                    .range(3, 10000000)),
+                    value_field(ParamSpec::Double("voxel_m", tr.voxel_m, "m",
+                                                  "per-class voxel filter of frame and local "
+                                                  "map; 0 = off")
+                                    .range(0.0, 1.0))}),
                section_field("extraction", "semantic points from the labelled BEV (paper Eq. 3, 4)",
                              {value_field(ParamSpec::Int("pixel_stride", ex.pixel_stride, "px",
                                                          "use every n-th BEV pixel in u and v")
                                               .range(1, 64)),
                               value_field(ParamSpec::Int("max_points", ex.max_points, "",
                                                          "per frame; thinned evenly beyond it")
-                                              .range(1, 10000000))})}),
+                                              .range(1, 10000000)),
+                              value_field(ParamSpec::Bool("skip_flare_pixels",
+                                                          ex.skip_flare_pixels,
+                                                          "pixels the flare remover marks give "
+                                                          "no point"))})}),
           section_field(
               "backend", "mapping back-end",
               {plugin_slot_field("loop_detector", AVM_FAMILY_LOOP_DETECTOR,

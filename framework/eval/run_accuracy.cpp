@@ -25,6 +25,9 @@ RunAccuracy evaluate_run_accuracy(const std::filesystem::path& run_dir) {
   options.alignment.mode = AlignmentMode::kSE2;
   accuracy.ate_se2 = compute_ate(ground_truth, estimate, options);
   accuracy.drift = compute_drift(ground_truth, estimate);
+  RpeOptions rpe;
+  rpe.segment_lengths_m = {10.0, 100.0};
+  accuracy.rpe = compute_rpe(ground_truth, estimate, rpe);
   return accuracy;
 }
 
@@ -35,6 +38,12 @@ std::string to_string(const RunAccuracy& a) {
     << a.ate_se2.translation_m.max << " m over " << a.ate_se2.matched << " poses; drift "
     << a.drift.drift_percent << " % of " << a.drift.path_length_m << " m (end-point error "
     << a.drift.endpoint_translation_error_m << " m)";
+  for (const RpeSegmentResult& r : a.rpe.segments) {
+    if (r.segment_length_m == 100.0 && r.segment_count > 0) {
+      s << "; RPE/100 m " << r.translation_rmse_m << " m (" << r.translation_rmse_percent
+        << " %, " << r.rotation_rmse_deg << " deg)";
+    }
+  }
   return s.str();
 }
 

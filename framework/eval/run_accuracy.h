@@ -14,6 +14,7 @@
 
 #include "framework/eval/ate.h"
 #include "framework/eval/drift.h"
+#include "framework/eval/relative_pose_error.h"
 
 namespace avm::eval {
 
@@ -22,6 +23,9 @@ struct RunAccuracy {
   std::optional<std::string> not_evaluated;
   AteResult ate_se2;  // ATE after SE(2) alignment (x, y, yaw)
   DriftResult drift;  // end-point error per path length, anchored at the first pose
+  // RPE over 10 m and 100 m ground-truth path segments (segments[1] is "RPE/100 m"); a segment
+  // count of 0 where the drive is shorter.
+  RpeResult rpe;
 };
 
 // Reads <run_dir>/trajectory.tum and <run_dir>/truth/trajectory.tum. Throws what
@@ -29,7 +33,8 @@ struct RunAccuracy {
 RunAccuracy evaluate_run_accuracy(const std::filesystem::path& run_dir);
 
 // One line: "ATE (SE(2)-aligned) RMSE 0.0001 m, max ... over N poses; drift ... % of ... m
-// (end-point error ... m)", or the reason there are no figures.
+// (end-point error ... m); RPE/100 m ... m (... %, ... deg)" (the RPE part only where the drive
+// is ≥ 100 m), or the reason there are no figures.
 std::string to_string(const RunAccuracy& accuracy);
 
 }  // namespace avm::eval

@@ -75,7 +75,8 @@ Perception::Perception(const plugin::PluginRegistry& registry,
     : input_(input),
       bev_geometry_(rig.bev),
       extractor_(rig.bev, ExtractionParams{frontend.extraction.pixel_stride,
-                                           frontend.extraction.max_points, class_count}) {
+                                           frontend.extraction.max_points, class_count}),
+      skip_flare_pixels_(frontend.extraction.skip_flare_pixels) {
   plugin::InstanceOptions options = base;
   if (!options.rig) {
     options.rig = std::make_shared<const sdk::Rig>(rig::to_sdk_rig(rig));
@@ -139,7 +140,8 @@ const PerceptionFrame& Perception::run_from_bev(const avm_image_view& bev) {
   frame_.labels.stamp_ns = bev.stamp_ns;
   const auto extract_start = Clock::now();
   try {
-    frame_.points = extractor_.extract(frame_.labels);
+    const bool skip = skip_flare_pixels_ && frame_.flare_mask.data != nullptr;
+    frame_.points = extractor_.extract(frame_.labels, skip ? &frame_.flare_mask : nullptr);
   } catch (const std::invalid_argument& e) {
     throw sdk::invalid_argument(std::string(e.what()) + " (segmenter output)");
   }

@@ -80,6 +80,7 @@ class Perception {
   std::optional<plugin::PluginInstance> flare_remover_;
   std::optional<plugin::PluginInstance> segmenter_;
   SemanticExtractor extractor_;
+  bool skip_flare_pixels_ = true;  // frontend.extraction.skip_flare_pixels
   PerceptionFrame frame_;
   int64_t frames_ = 0;
   double stitch_s_ = 0.0;

@@ -35,7 +35,8 @@ Eigen::Vector3d SemanticExtractor::base_point(double u, double v) const {
   return R_base_bev_ * p_c + t_base_bev_;                                   // Eq. 4
 }
 
-avm_point_cloud_view SemanticExtractor::extract(const avm_image_view& labels) {
+avm_point_cloud_view SemanticExtractor::extract(const avm_image_view& labels,
+                                                const avm_image_view* exclude) {
   if (labels.format != AVM_PIXEL_LABEL8) {
     throw std::invalid_argument("semantic extraction: the segmenter's output is not LABEL8");
   }
@@ -45,17 +46,26 @@ avm_point_cloud_view SemanticExtractor::extract(const avm_image_view& labels) {
                                 ", the rig's BEV " + std::to_string(bev_.width_px) + "x" +
                                 std::to_string(bev_.height_px));
   }
+  if (exclude != nullptr &&
+      (exclude->format != AVM_PIXEL_GRAY8 || exclude->width != labels.width ||
+       exclude->height != labels.height || exclude->data == nullptr)) {
+    throw std::invalid_argument("semantic extraction: the exclusion mask is not a GRAY8 image of "
+                                "the BEV's size");
+  }
   found_.clear();
   const int stride = params_.pixel_stride;
   // The map is affine in (u, v): evaluate Eq. 3-4 once per row and step along u.
   const Eigen::Vector3d du = base_point(1.0, 0.0) - base_point(0.0, 0.0);
   for (int v = 0; v < labels.height; v += stride) {
     const uint8_t* row = labels.data + static_cast<size_t>(v) * labels.stride_bytes;
+    const uint8_t* skip =
+        exclude != nullptr ? exclude->data + static_cast<size_t>(v) * exclude->stride_bytes
+                           : nullptr;
     const Eigen::Vector3d row_start = base_point(0.0, v);
     for (int u = 0; u < labels.width; u += stride) {
       const uint8_t id = row[u];
-      if (id == 0 || id >= params_.class_count) {
-        continue;  // background, ignore (255) or no class of the table
+      if (id == 0 || id >= params_.class_count || (skip != nullptr && skip[u] != 0)) {
+        continue;  // background, ignore (255), no class of the table, or excluded
       }
       const Eigen::Vector3d p = row_start + static_cast<double>(u) * du;
       avm_point point{};

@@ -40,8 +40,10 @@ class SemanticExtractor {
 
   // The points of one LABEL8 image of the BEV's size, stamped with its stamp; a view into this
   // object, valid until the next call. Throws std::invalid_argument when the image is not
-  // LABEL8 or not the BEV's size.
-  avm_point_cloud_view extract(const avm_image_view& labels);
+  // LABEL8 or not the BEV's size. With `exclude` (a GRAY8 image of the same size, e.g. the
+  // flare remover's mask), pixels where it is non-zero give no point.
+  avm_point_cloud_view extract(const avm_image_view& labels,
+                               const avm_image_view* exclude = nullptr);
 
   // Eq. 3-4 for one pixel: the floor point in base_link [m].
   Eigen::Vector3d base_point(double u, double v) const;

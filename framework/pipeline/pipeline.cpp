@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 #include "avm/sdk/sdk.h"
 #include "framework/config/registry_plugin_schemas.h"
 #include "framework/frontend/perception.h"
+#include "framework/frontend/tracker.h"
 #include "framework/io/stamped_pose.h"
 #include "framework/pipeline/label_samples.h"
 #include "framework/rig/rig_loader.h"
@@ -36,15 +38,28 @@ io::StampedPose to_stamped_pose(const avm_stamped_pose& p) {
   return out;
 }
 
+io::StampedPose to_stamped_pose(int64_t stamp_ns, const Eigen::Isometry3d& T) {
+  io::StampedPose out;
+  out.stamp_ns = stamp_ns;
+  out.p_ref_body = T.translation();
+  out.q_ref_body = Eigen::Quaterniond(T.rotation()).normalized();
+  return out;
+}
+
 // Routes dispatched events: the gate sees each first; motion samples always reach the fusion
-// mode; an image frame gets a predicted pose once initialized and goes through perception;
-// ground truth is only recorded. Without a fusion mode (fusion and gate null) the data is only
-// counted, perceived and recorded.
+// mode; an image frame gets a predicted pose once initialized and goes through perception, and
+// with a tracker its semantic points are tracked (tracker.h); ground truth is only recorded.
+// Without a fusion mode (fusion and gate null) the data is only counted, perceived and recorded.
 class PipelineConsumer : public runtime::EventConsumer {
  public:
   PipelineConsumer(const sdk::FusionMode* fusion, runtime::InitializationGate* gate,
-                   frontend::Perception* perception, LabelSamples* samples)
-      : fusion_(fusion), gate_(gate), perception_(perception), samples_(samples) {}
+                   frontend::Perception* perception, frontend::Tracker* tracker,
+                   LabelSamples* samples)
+      : fusion_(fusion),
+        gate_(gate),
+        perception_(perception),
+        tracker_(tracker),
+        samples_(samples) {}
 
   void consume(const runtime::SensorEvent& event) override {
     if (gate_ != nullptr) {
@@ -89,6 +104,9 @@ class PipelineConsumer : public runtime::EventConsumer {
 
   int64_t images() const { return images_; }
   const std::vector<io::StampedPose>& trajectory() const { return trajectory_; }
+  const std::vector<io::StampedPose>& tracked() const { return tracked_; }
+  const std::vector<frontend::Keyframe>& keyframes() const { return keyframes_; }
+  const std::string& tracking_csv() const { return tracking_csv_; }
   const std::vector<io::StampedPose>& truth() const { return truth_; }
 
  private:
@@ -131,13 +149,39 @@ class PipelineConsumer : public runtime::EventConsumer {
     if (frame != nullptr) {
       points_ += static_cast<int64_t>(frame->points.count);
       samples_->on_frame(*frame);
+      if (tracker_ != nullptr && gate_->initialized()) {
+        track(*frame);
+      }
     }
+  }
+
+  void track(const frontend::PerceptionFrame& frame) {
+    const frontend::TrackedFrame& t = tracker_->track(frame.stamp_ns, frame.points);
+    tracked_.push_back(to_stamped_pose(t.stamp_ns, t.T_odom_base));
+    if (t.keyframe_id >= 0) {
+      frontend::Keyframe kf = tracker_->local_keyframes().back();
+      kf.points.clear();  // the run directory lists keyframes; their points go to the map
+      keyframes_.push_back(std::move(kf));
+    }
+    const avm_match_result& m = t.match;
+    char line[320];
+    std::snprintf(line, sizeof(line), "%s,%d,%d,%d,%.4f,%.4f,%.6g,%d,%d,%s\n",
+                  runtime::format_stamp(t.stamp_ns).c_str(), t.attempted ? 1 : 0,
+                  t.matched ? 1 : 0, t.attempted ? m.iterations : 0, t.attempted ? m.score : 0.0,
+                  t.attempted ? m.rmse : 0.0, t.attempted ? m.min_eigenvalue : 0.0,
+                  t.attempted ? m.degenerate : 0, static_cast<int>(frame.points.count),
+                  t.keyframe_id >= 0 ? frontend::keyframe_reason_name(t.keyframe.reason) : "");
+    tracking_csv_ += line;
   }
 
   const sdk::FusionMode* fusion_;
   runtime::InitializationGate* gate_;
   frontend::Perception* perception_;
+  frontend::Tracker* tracker_;
   LabelSamples* samples_;
+  std::vector<io::StampedPose> tracked_;
+  std::vector<frontend::Keyframe> keyframes_;
+  std::string tracking_csv_;
   int64_t points_ = 0;
   int64_t images_ = 0;
   std::vector<io::StampedPose> trajectory_;
@@ -194,6 +238,53 @@ void write_truth_files(const sdk::Source& source, const io::RunDirectory& run) {
   }
 }
 
+frontend::TrackerOptions tracker_options(const config::FrontendOptions& f) {
+  frontend::TrackerOptions o;
+  o.keyframe.min_difference = f.keyframe.min_difference;
+  o.keyframe.cell_size_m = f.keyframe.cell_size_m;
+  o.keyframe.min_points = f.keyframe.min_points;
+  o.keyframe.max_translation_m = f.keyframe.max_translation_m;
+  o.keyframe.max_rotation_deg = f.keyframe.max_rotation_deg;
+  o.keyframe.max_interval_s = f.keyframe.max_interval_s;
+  o.local_map_keyframes = f.tracking.local_map_keyframes;
+  o.min_match_points = f.tracking.min_match_points;
+  o.voxel_m = f.tracking.voxel_m;
+  return o;
+}
+
+// trajectory.tum (tracked), keyframes.tum, keyframes.csv and tracking.csv.
+void write_tracking(const PipelineConsumer& consumer, const PipelineOptions& options,
+                    const io::RunDirectory& run) {
+  const std::string how = options.frontend.matcher.enabled()
+                              ? "fusion prediction refined by matcher '" +
+                                    options.frontend.matcher.plugin + "'"
+                              : "fusion prediction; no matcher configured";
+  run.write_trajectory("trajectory.tum", consumer.tracked(),
+                       {"T_odom_base of base_link at each perception frame, tracked (" + how + ")",
+                        "stamp tx ty tz qx qy qz qw"});
+  std::vector<io::StampedPose> poses;
+  std::string csv = "# keyframes of the tracking front-end (docs/run-output.md)\n"
+                    "id,stamp,reason,difference,points,x,y,yaw\n";
+  for (const frontend::Keyframe& kf : consumer.keyframes()) {
+    poses.push_back(to_stamped_pose(kf.stamp_ns, kf.T_odom_base));
+    const double yaw = std::atan2(kf.T_odom_base.linear()(1, 0), kf.T_odom_base.linear()(0, 0));
+    char line[256];
+    std::snprintf(line, sizeof(line), "%lld,%s,%s,%.4f,%zu,%.6f,%.6f,%.6f\n",
+                  static_cast<long long>(kf.id), runtime::format_stamp(kf.stamp_ns).c_str(),
+                  frontend::keyframe_reason_name(kf.reason), kf.difference, kf.point_count,
+                  kf.T_odom_base.translation().x(), kf.T_odom_base.translation().y(), yaw);
+    csv += line;
+  }
+  run.write_trajectory("keyframes.tum", poses,
+                       {"T_odom_base of each keyframe (tracked)", "stamp tx ty tz qx qy qz qw"});
+  run.write_text("keyframes.csv", csv);
+  run.write_text("tracking.csv",
+                 "# one row per tracked frame (docs/run-output.md)\n"
+                 "stamp,attempted,matched,iterations,score,rmse,min_eigenvalue,degenerate,points,"
+                 "keyframe\n" +
+                     consumer.tracking_csv());
+}
+
 plugin::InstanceOptions instance_options(const std::string& slot, const PipelineOptions& options,
                                          const runtime::DataClock& clock) {
   plugin::InstanceOptions o;
@@ -226,6 +317,14 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
     rig = loaded.rig;
   }
   write_truth_files(source_client, run);
+  // Every instance created from here on gets the run's rig (plugin guide, "The rig").
+  const std::shared_ptr<const sdk::Rig> sdk_rig =
+      rig ? std::make_shared<const sdk::Rig>(rig::to_sdk_rig(*rig)) : nullptr;
+  const auto with_rig = [&](const std::string& slot) {
+    plugin::InstanceOptions o = instance_options(slot, options, clock);
+    o.rig = sdk_rig;
+    return o;
+  };
 
   std::optional<frontend::Perception> perception;
   const frontend::PerceptionInput input = [&] {
@@ -239,10 +338,8 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
     if (!rig) {
       throw sdk::invalid_argument("perception needs a rig: set rig.file");
     }
-    plugin::InstanceOptions perception_options = instance_options("frontend", options, clock);
-    perception_options.rig = std::make_shared<const sdk::Rig>(rig::to_sdk_rig(*rig));
     perception.emplace(registry, options.frontend, options.class_count, *rig, input,
-                       perception_options);
+                       with_rig("frontend"));
   }
   LabelSamples samples(&run, options.save_label_images_every);
 
@@ -251,14 +348,37 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
   std::optional<runtime::InitializationGate> gate;
   if (options.fusion.enabled()) {
     fusion = registry.create(AVM_FAMILY_FUSION_MODE, options.fusion.plugin, options.fusion.params,
-                             instance_options("fusion", options, clock));
+                             with_rig("fusion"));
     fusion_client = fusion->client<sdk::FusionMode, avm_fusion_mode_table>();
     gate.emplace(options.fusion.plugin, fusion_client->required_sensors(), options.init);
     summary["initialization"]["required"] =
         runtime::sensor_mask_names(fusion_client->required_sensors());
   }
+  std::optional<plugin::PluginInstance> matcher;
+  std::optional<sdk::Matcher> matcher_client;
+  std::optional<frontend::Tracker> tracker;
+  if (options.frontend.matcher.enabled() && !fusion_client) {
+    throw sdk::invalid_argument("frontend.matcher '" + options.frontend.matcher.plugin +
+                                "' needs a fusion mode for its initial guesses (fusion.plugin)");
+  }
+  if (fusion_client && perception) {
+    if (options.frontend.matcher.enabled()) {
+      matcher = registry.create(AVM_FAMILY_MATCHER, options.frontend.matcher.plugin,
+                                options.frontend.matcher.params,
+                                with_rig("frontend.matcher"));
+      matcher_client = matcher->client<sdk::Matcher, avm_matcher_table>();
+    }
+    try {
+      tracker.emplace(tracker_options(options.frontend), &*fusion_client,
+                      matcher_client ? &*matcher_client : nullptr,
+                      frontend::bev_footprint(rig->bev));
+    } catch (const std::invalid_argument& e) {
+      throw sdk::invalid_argument(e.what());
+    }
+  }
   PipelineConsumer consumer(fusion_client ? &*fusion_client : nullptr, gate ? &*gate : nullptr,
-                            perception ? &*perception : nullptr, &samples);
+                            perception ? &*perception : nullptr, tracker ? &*tracker : nullptr,
+                            &samples);
   const runtime::EventSource events = runtime::sdk_event_source(source_client);
 
   runtime::RunSummary executed;
@@ -300,7 +420,17 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
           : 0.0;
   report.label_images = samples.written();
 
-  if (fusion) {
+  if (tracker) {
+    write_tracking(consumer, options, run);
+    report.poses = static_cast<int64_t>(consumer.tracked().size());
+    report.keyframes = static_cast<int64_t>(consumer.keyframes().size());
+    const frontend::TrackingStats& st = tracker->stats();
+    summary["tracking"] = {{"frames", st.frames},         {"matched", st.matched},
+                           {"attempted", st.attempted},   {"degenerate", st.degenerate},
+                           {"keyframes", st.keyframes},   {"mean_score", st.mean_score},
+                           {"matcher", options.frontend.matcher.plugin}};
+    report.tracking = summary["tracking"];
+  } else if (fusion) {
     run.write_trajectory("trajectory.tum", consumer.trajectory(),
                          {"T_odom_base of base_link at each image frame (fusion-mode prediction)",
                           "stamp tx ty tz qx qy qz qw"});

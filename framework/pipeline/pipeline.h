@@ -12,6 +12,11 @@
 // sets or BEV frames, and every n-th frame's labels are sampled into the run directory
 // (label_samples.h).
 //
+// With a fusion mode and perception frames, the frames are tracked in odom (frontend/tracker.h:
+// the prediction refined by the matcher plugin when one is configured); trajectory.tum then
+// holds the tracked poses of the perception frames, with keyframes.tum, keyframes.csv and
+// tracking.csv beside it.
+//
 // Outputs (docs/run-output.md): trajectory.tum (when a fusion mode is configured),
 // truth/trajectory.tum when the source streams ground truth and the source's static truth files
 // under truth/ (written here, read only by framework/eval), summary.json, and rig.yaml when the
@@ -68,6 +73,8 @@ struct RunReport {
   std::string rig;  // "<where> (4 cameras, BEV 1354x1632)" when the rig came from the source
   int64_t images = 0;
   int64_t poses = 0;  // poses in trajectory.tum
+  int64_t keyframes = 0;  // in keyframes.tum, when tracking ran
+  nlohmann::json tracking;  // summary.json's "tracking" (frames, matched, ...); null without
   std::optional<int64_t> initialized_at_ns;
   int64_t truth_poses = 0;
   std::string perception_input;  // "cameras", "bev" or "none"

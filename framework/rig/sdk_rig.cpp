@@ -10,6 +10,14 @@ avm_pose to_avm_pose(const Eigen::Isometry3d& T) {
   return avm_pose{{t.x(), t.y(), t.z()}, {q.x(), q.y(), q.z(), q.w()}};
 }
 
+Eigen::Isometry3d from_avm_pose(const avm_pose& pose) {
+  const double* q = pose.rotation_xyzw;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix();
+  T.translation() = Eigen::Vector3d(pose.translation[0], pose.translation[1], pose.translation[2]);
+  return T;
+}
+
 sdk::Rig to_sdk_rig(const Rig& rig) {
   sdk::Rig out;
   out.name = rig.name;

@@ -14,6 +14,8 @@
 namespace avm::rig {
 
 avm_pose to_avm_pose(const Eigen::Isometry3d& T);
+// The inverse of to_avm_pose; the quaternion is normalized.
+Eigen::Isometry3d from_avm_pose(const avm_pose& pose);
 sdk::Rig to_sdk_rig(const Rig& rig);
 
 }  // namespace avm::rig

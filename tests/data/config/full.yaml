@@ -25,7 +25,7 @@ frontend:
       max_iter: 50
       weights: [[1, 0.5], [2, 0.25]]
       metric: point_to_plane
-  keyframe: {min_distance_m: 1}
+  keyframe: {min_difference: 0.25}
 backend:
   loop_detector: {plugin: spq}
   pose_graph: {mode: se3}

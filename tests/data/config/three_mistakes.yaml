@@ -5,4 +5,4 @@ runtime:
   stric: true
 frontend:
   keyframe:
-    min_rotation_deg: 270
+    max_rotation_deg: 270

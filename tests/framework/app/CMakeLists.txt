@@ -17,3 +17,14 @@ avm_add_test(avm_optimize_command_test SOURCES optimize_command_test.cpp
              LIBS nlohmann_json::nlohmann_json LABELS backend)
 target_compile_definitions(avm_optimize_command_test PRIVATE AVM_SLAM_EXE="$<TARGET_FILE:avm-slam>")
 add_dependencies(avm_optimize_command_test avm-slam)
+
+# Tracking end to end on the ~150 m test drive (tests/data/sim/sim_tracking.yaml): the simulator,
+# the perception plugins, the fusion modes and the matchers.
+avm_add_test(avm_tracking_drive_test SOURCES tracking_drive_test.cpp LIBS avm_eval
+             LABELS integration TIMEOUT 1200)
+target_compile_definitions(avm_tracking_drive_test PRIVATE
+  AVM_SLAM_EXE="$<TARGET_FILE:avm-slam>"
+  AVM_PLUGIN_OUTPUT_DIR="${AVM_PLUGIN_OUTPUT_DIR}")
+add_dependencies(avm_tracking_drive_test avm-slam garage_sim pinhole kannala_brandt mei specular
+                 classical imu_wheel wheel imu
+                 icp_line icp_point)

@@ -65,7 +65,7 @@ TEST(ConfigLoader, FileWithThreeMistakesGivesExactlyThreeMessages) {
               ElementsAre(f + ":3:7: seed: expected integer in [0, 9007199254740992], got \"abc\"",
                           f + ":5:3: runtime.stric: unknown key \"stric\"; did you mean "
                               "\"strict\"?",
-                          f + ":8:23: frontend.keyframe.min_rotation_deg: expected double in "
+                          f + ":8:23: frontend.keyframe.max_rotation_deg: expected double in "
                               "[0, 180] [deg], got 270"));
 }
 
@@ -157,7 +157,7 @@ TEST(ConfigLoader, OverrideErrorsNameTheOverride) {
       ElementsAre(
           "--set runtime.strict=abc: expected bool, got \"abc\"",
           "--set frontend.icp.max_iter=abc: frontend.icp: unknown key \"icp\"; expected one of: "
-          "stitcher, flare_remover, segmenter, matcher, keyframe, extraction",
+          "stitcher, flare_remover, segmenter, matcher, keyframe, tracking, extraction",
           "--set frontend.matcher.params.max_iter=abc: expected integer in [1, 1000], got "
           "\"abc\"",
           "--set runtime.stric=true: unknown key \"stric\"; did you mean \"strict\"?",
@@ -241,8 +241,8 @@ TEST(ConfigLoader, KernelKeysFillTheOptionsStructs) {
   EXPECT_TRUE(c.runtime.strict);
   EXPECT_EQ(c.runtime.realtime_rate, 2.0);
   EXPECT_EQ(c.runtime.reorder_window_s, 0.1);
-  EXPECT_EQ(c.frontend.keyframe.min_distance_m, 1.0);
-  EXPECT_EQ(c.frontend.keyframe.min_rotation_deg, 10.0);
+  EXPECT_EQ(c.frontend.keyframe.min_difference, 0.25);
+  EXPECT_EQ(c.frontend.keyframe.max_rotation_deg, 30.0);
   EXPECT_EQ(c.backend.pose_graph.mode, PoseGraphMode::kSe3);
   EXPECT_EQ(c.output.run_dir, "/tmp/avm-runs/full");
   EXPECT_TRUE(c.output.dds.enabled);

@@ -140,6 +140,34 @@ TEST(Pipeline, PerceptionSamplesLabelsAndTheirTruthIntoTheRunDirectory) {
   EXPECT_EQ(truth, 5);
   EXPECT_TRUE(fs::exists(run.path() / "truth/flare_mask"));
   EXPECT_NE(read(run.path() / "summary.json").find("\"label_images\": 5"), std::string::npos);
+  // With a fusion mode, the perception frames are tracked (prediction only: no matcher): one
+  // tracked pose per frame after initialization, the first of them a keyframe.
+  ASSERT_TRUE(r.tracking.is_object());
+  EXPECT_EQ(r.tracking["matched"].get<int64_t>(), 0);
+  EXPECT_EQ(r.poses, r.tracking["frames"].get<int64_t>());
+  EXPECT_GT(r.poses, 10);
+  EXPECT_GE(r.keyframes, 1);
+  EXPECT_EQ(io::read_tum_trajectory(run.path() / "trajectory.tum").size(),
+            static_cast<size_t>(r.poses));
+  EXPECT_EQ(io::read_tum_trajectory(run.path() / "keyframes.tum").size(),
+            static_cast<size_t>(r.keyframes));
+  EXPECT_NE(read(run.path() / "keyframes.csv").find(",first,"), std::string::npos);
+  EXPECT_NE(read(run.path() / "tracking.csv").find("stamp,attempted,matched"), std::string::npos);
+}
+
+TEST(Pipeline, AMatcherWithoutAFusionModeIsRefused) {
+  const io::RunDirectory run = fresh_run("pipeline_matcher_alone");
+  PipelineOptions o = options("wheel");
+  o.fusion.plugin = "";
+  o.frontend.matcher.plugin = "icp_point";
+  try {
+    run_pipeline(registry(), o, run);
+    FAIL() << "expected an error";
+  } catch (const sdk::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("frontend.matcher 'icp_point' needs a fusion mode"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Pipeline, UnknownPluginsAreNamed) {
