@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: Apache-2.0
 # Copyright 2026 The avm-slam Authors
-"""Writes docs/results.md from the front-end's measured figures (never edit that file by hand).
+"""Writes the front-end section of docs/results.md from measured figures (never edit by hand).
 
 Usage: scripts/frontend_results.py [--avm-slam build/release/bin/avm-slam] [--out docs/results.md]
                                    [--quick]
@@ -20,6 +20,8 @@ import os
 import subprocess
 import sys
 import tempfile
+
+from results_sections import write_section
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -109,13 +111,8 @@ def main():
                 results.append((name, json.load(f)))
 
     lines = [
-        "# Results",
-        "",
-        "Written by `scripts/frontend_results.py`; do not edit by hand. Every figure comes from",
-        "the commands listed under each table, run on garages no plugin was tuned on (the",
-        "plugins' tests tune on seeds 3 to 5 of `tests/data/sim/sim_small.yaml`). The",
-        "simulator's difficulty (flares, noise, repetition) is fixed by issue 5",
-        "([simulator](simulator.md)); the figures below depend on it.",
+        "Written by `scripts/frontend_results.py` from runs on garages no plugin was tuned on",
+        "(the plugins' tests tune on seeds 3 to 5 of `tests/data/sim/sim_small.yaml`).",
         "",
         "## Stitcher",
         "",
@@ -180,8 +177,7 @@ def main():
         "",
         "```sh",
     ] + commands + ["```", ""]
-    with open(args.out, "w") as f:
-        f.write("\n".join(lines))
+    write_section(args.out, "frontend", lines)
     print(f"wrote {args.out}", file=sys.stderr)
 
 
