@@ -112,7 +112,8 @@ def main():
 
     lines = [
         "Written by `scripts/frontend_results.py` from runs on garages no plugin was tuned on",
-        "(the plugins' tests tune on seeds 3 to 5 of `tests/data/sim/sim_small.yaml`).",
+        "(the plugins' tests tune on seeds 3 to 5 of `tests/data/sim/sim_small.yaml`;",
+        "`specular`'s radial cue was tuned on seeds 11 to 13 of the layouts below).",
         "",
         "## Stitcher",
         "",
