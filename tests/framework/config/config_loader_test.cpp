@@ -129,7 +129,7 @@ TEST(ConfigLoader, UnknownPluginListsTheAvailableOnes) {
                      &schemas);
   });
   EXPECT_THAT(problems, ElementsAre("x.yaml:3:21: frontend.matcher.plugin: unknown matcher plugin "
-                                    "\"gicp\"; did you mean \"icp\"? available: icp, ndt"));
+                                    "\"gicp\"; did you mean \"icp\"? available: icp, icp_line, ndt"));
   const auto none = problems_of([&] {
     load_config_text("config_version: 1\nfrontend:\n  flare_remover: {plugin: x}\n", "x.yaml", {},
                      &schemas);
@@ -319,12 +319,17 @@ TEST(ConfigLoader, BuiltInDefaultLoadsAndValidates) {
   }
   EXPECT_NE(rig.find("sim_garage.yaml"), std::string::npos);
   EXPECT_EQ(read_source_file(rig), read_source_file("<built-in>/configs/rigs/sim_garage.yaml"));
-  // Apart from its source and its front-end chain, the file states exactly the code's defaults.
+  // Apart from its source, fusion mode and front-end chain, the file states exactly the code's
+  // defaults.
+  EXPECT_EQ(c.config.fusion.plugin, "imu_wheel");
+  EXPECT_EQ(c.config.frontend.matcher.plugin, "icp_line");
   EXPECT_EQ(c.config.frontend.stitcher.plugin, "lut_stitcher");
   EXPECT_EQ(c.config.frontend.flare_remover.plugin, "specular");
   EXPECT_EQ(c.config.frontend.segmenter.plugin, "classical");
   Config expected;
   expected.source = c.config.source;
+  expected.fusion = c.config.fusion;
+  expected.frontend.matcher = c.config.frontend.matcher;
   expected.frontend.stitcher = c.config.frontend.stitcher;
   expected.frontend.flare_remover = c.config.frontend.flare_remover;
   expected.frontend.segmenter = c.config.frontend.segmenter;

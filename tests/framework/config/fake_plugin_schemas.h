@@ -49,6 +49,7 @@ class FakePluginSchemas final : public PluginSchemas {
     // What configs/default.yaml's front-end names.
     add(AVM_FAMILY_FLARE_REMOVER, "specular", {});
     add(AVM_FAMILY_SEGMENTER, "classical", {ParamSpec::Double("scale", 0.5, "", "resolution")});
+    add(AVM_FAMILY_MATCHER, "icp_line", {ParamSpec::Int("max_iterations", 30, "", "iterations")});
     add(AVM_FAMILY_LOOP_DETECTOR, "spq", {ParamSpec::Double("min_score", 0.6, "", "accept")});
     add(AVM_FAMILY_CAMERA_MODEL, "pinhole",
         {ParamSpec::Double("fx", 800.0, "px", "focal length along u").range(1.0, 1e5),
