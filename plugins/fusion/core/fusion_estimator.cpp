@@ -174,6 +174,20 @@ void check_finite(const avm_wheel_sample& s, const std::string& mode) {
   }
 }
 
+void check_in_history(const std::string& mode, const char* what, int64_t stamp_ns,
+                      bool has_correction, int64_t correction_ns, bool started, int64_t oldest_ns) {
+  if (has_correction && stamp_ns < correction_ns) {
+    throw sdk::invalid_argument(prefix(mode) + what + " at " + std::to_string(stamp_ns) +
+                                " ns is before the last correction at " +
+                                std::to_string(correction_ns) + " ns");
+  }
+  if (started && stamp_ns < oldest_ns) {
+    throw sdk::invalid_argument(prefix(mode) + what + " at " + std::to_string(stamp_ns) +
+                                " ns is older than the history held (" +
+                                std::to_string(oldest_ns) + " ns on, history_s)");
+  }
+}
+
 void check_preintegration_span(const std::string& mode, int64_t from_ns, int64_t to_ns,
                                int64_t oldest_ns, int64_t newest_ns, bool has_samples) {
   if (from_ns >= to_ns) {

@@ -133,6 +133,12 @@ class FusionEstimator {
 void check_preintegration_span(const std::string& mode, int64_t from_ns, int64_t to_ns,
                                int64_t oldest_ns, int64_t newest_ns, bool has_samples);
 
+// Throws naming the mode when `what` (predict, correct) at stamp_ns is before the last
+// correction (when there was one) or older than the oldest stamp the history holds (once
+// started).
+void check_in_history(const std::string& mode, const char* what, int64_t stamp_ns,
+                      bool has_correction, int64_t correction_ns, bool started, int64_t oldest_ns);
+
 int64_t seconds_to_ns(double s);
 
 }  // namespace avm::fusion

@@ -221,17 +221,8 @@ void ImuMode::add_wheels(const avm_wheel_sample& sample) {
 }
 
 void ImuMode::require_in_history(int64_t stamp_ns, const char* what) const {
-  if (has_correction_ && stamp_ns < correction_ns_) {
-    throw sdk::invalid_argument("fusion mode 'imu': " + std::string(what) + " at " +
-                                std::to_string(stamp_ns) + " ns is before the last correction at " +
-                                std::to_string(correction_ns_) + " ns");
-  }
-  if (replay_.started() && stamp_ns < replay_.oldest_checkpoint_ns()) {
-    throw sdk::invalid_argument("fusion mode 'imu': " + std::string(what) + " at " +
-                                std::to_string(stamp_ns) + " ns is older than the history held (" +
-                                std::to_string(replay_.oldest_checkpoint_ns()) +
-                                " ns on, history_s)");
-  }
+  check_in_history(name_, what, stamp_ns, has_correction_, correction_ns_, replay_.started(),
+                   replay_.started() ? replay_.oldest_checkpoint_ns() : 0);
 }
 
 avm_stamped_pose ImuMode::predict(int64_t stamp_ns) {
@@ -253,19 +244,12 @@ avm_stamped_pose ImuMode::predict(int64_t stamp_ns) {
 }
 
 void ImuMode::correct(const avm_stamped_pose& measured) {
-  const Pose2 m = from_avm_pose(measured.pose, "fusion mode 'imu': correct");
-  const Eigen::Matrix3d Pm =
-      right_to_additive(planar_block(measured.covariance, "fusion mode 'imu': correct"), m.yaw);
+  const SensorEvent e = correction_event(measured, "fusion mode 'imu': correct");
   require_in_history(measured.stamp_ns, "correct");
   if (!replay_.started()) {
     throw sdk::invalid_argument("fusion mode 'imu': correct at " +
                                 std::to_string(measured.stamp_ns) + " ns before any IMU sample");
   }
-  SensorEvent e;
-  e.kind = SensorEvent::kCorrection;
-  e.stamp_ns = measured.stamp_ns;
-  e.pose = m;
-  e.covariance = Pm;
   replay_.add(e);
   has_correction_ = true;
   correction_ns_ = measured.stamp_ns;

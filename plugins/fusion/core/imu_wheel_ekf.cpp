@@ -7,6 +7,16 @@
 #include <cmath>
 
 namespace avm::fusion {
+namespace {
+
+// The covariance algebra runs on dynamic-size matrices: at 10-12 states the fixed-size
+// products cost a clean build ~30 s of compilation in this one file, for no measurable speed.
+using Dynamic = Eigen::MatrixXd;
+
+// A · P · Aᵀ
+Dynamic sandwich(const Dynamic& A, const Dynamic& P) { return A * P * A.transpose(); }
+
+}  // namespace
 
 ImuWheelEkf::ImuWheelEkf(const EkfNoise* noise, const RearWheelModel* wheels, double speed_stddev,
                          double bias_stddev)
@@ -40,7 +50,7 @@ void ImuWheelEkf::propagate(double dt, double mean_rate, double period_s) {
   g[kPhi] = dt;
   const double white =
       noise_->gyro_noise_density * noise_->gyro_noise_density / period_s / noise_->w1;
-  P_ = F * P_ * F.transpose() + white * g * g.transpose();
+  P_ = sandwich(F, P_) + white * Dynamic(g * g.transpose());
   P_(kV, kV) += noise_->speed_random_walk * noise_->speed_random_walk * dt;
   P_(kB, kB) += noise_->gyro_random_walk * noise_->gyro_random_walk * dt / noise_->w1;
   x_[kX] += v * c * dt;
@@ -145,11 +155,11 @@ void ImuWheelEkf::wheel_update(const RearWheelRecord& r) {
   const Eigen::Matrix<double, 2, kA> H = T * Hd;
   const Eigen::Matrix2d R = T * Rd * T.transpose();
   const Eigen::Vector2d innovation = z - H * xa;
-  const Eigen::Matrix2d S = H * Pa * H.transpose() + R;
-  const Eigen::Matrix<double, kA, 2> K = Pa * H.transpose() * S.inverse();
+  const Eigen::Matrix2d S = sandwich(H, Pa) + R;
+  const Dynamic K = Dynamic(Pa) * Dynamic(H.transpose()) * Dynamic(S.inverse());
   xa += K * innovation;
-  const Eigen::Matrix<double, kA, kA> IKH = Eigen::Matrix<double, kA, kA>::Identity() - K * H;
-  Pa = IKH * Pa * IKH.transpose() + K * R * K.transpose();
+  const Dynamic IKH = Dynamic::Identity(kA, kA) - K * Dynamic(H);
+  Pa = sandwich(IKH, Pa) + sandwich(K, R);
   // Back to kN: D = Φ = 0, q ← q' where drawn afresh.
   int map[kN];
   for (int i = 0; i < kN; ++i) {
@@ -185,11 +195,11 @@ void ImuWheelEkf::correct_pose(const Pose2& m, const Eigen::Matrix3d& Pm) {
   Eigen::Matrix<double, 3, kN> H = Eigen::Matrix<double, 3, kN>::Zero();
   H.leftCols<3>().setIdentity();
   const Eigen::Vector3d innovation(m.x - x_[kX], m.y - x_[kY], wrap_angle(m.yaw - x_[kTheta]));
-  const Eigen::Matrix3d S = H * P_ * H.transpose() + Pm;
-  const Eigen::Matrix<double, kN, 3> K = P_ * H.transpose() * S.inverse();
+  const Eigen::Matrix3d S = sandwich(H, P_) + Pm;
+  const Dynamic K = Dynamic(P_) * Dynamic(H.transpose()) * Dynamic(S.inverse());
   x_ += K * innovation;
-  const Matrix IKH = Matrix::Identity() - K * H;
-  P_ = IKH * P_ * IKH.transpose() + K * Pm * K.transpose();
+  const Dynamic IKH = Dynamic::Identity(kN, kN) - K * Dynamic(H);
+  P_ = sandwich(IKH, P_) + sandwich(K, Pm);
 }
 
 void ImuWheelEkf::relativize() {

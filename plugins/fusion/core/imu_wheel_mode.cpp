@@ -82,17 +82,8 @@ void ImuWheelMode::add_wheels(const avm_wheel_sample& sample) {
 }
 
 void ImuWheelMode::require_in_history(int64_t stamp_ns, const char* what) const {
-  if (has_correction_ && stamp_ns < correction_ns_) {
-    throw sdk::invalid_argument("fusion mode 'imu_wheel': " + std::string(what) + " at " +
-                                std::to_string(stamp_ns) + " ns is before the last correction at " +
-                                std::to_string(correction_ns_) + " ns");
-  }
-  if (replay_.started() && stamp_ns < replay_.oldest_checkpoint_ns()) {
-    throw sdk::invalid_argument("fusion mode 'imu_wheel': " + std::string(what) + " at " +
-                                std::to_string(stamp_ns) + " ns is older than the history held (" +
-                                std::to_string(replay_.oldest_checkpoint_ns()) +
-                                " ns on, history_s)");
-  }
+  check_in_history(name_, what, stamp_ns, has_correction_, correction_ns_, replay_.started(),
+                   replay_.started() ? replay_.oldest_checkpoint_ns() : 0);
 }
 
 avm_stamped_pose ImuWheelMode::predict(int64_t stamp_ns) {
@@ -112,18 +103,12 @@ avm_stamped_pose ImuWheelMode::predict(int64_t stamp_ns) {
 }
 
 void ImuWheelMode::correct(const avm_stamped_pose& measured) {
-  const Pose2 m = from_avm_pose(measured.pose, "fusion mode 'imu_wheel': correct");
-  const Eigen::Matrix3d P = planar_block(measured.covariance, "fusion mode 'imu_wheel': correct");
+  const SensorEvent e = correction_event(measured, "fusion mode 'imu_wheel': correct");
   require_in_history(measured.stamp_ns, "correct");
   if (!replay_.started()) {
     throw sdk::invalid_argument("fusion mode 'imu_wheel': correct at " +
                                 std::to_string(measured.stamp_ns) + " ns before any sample");
   }
-  SensorEvent e;
-  e.kind = SensorEvent::kCorrection;
-  e.stamp_ns = measured.stamp_ns;
-  e.pose = m;
-  e.covariance = right_to_additive(P, m.yaw);
   replay_.add(e);
   has_correction_ = true;
   correction_ns_ = measured.stamp_ns;

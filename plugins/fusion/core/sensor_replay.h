@@ -45,6 +45,17 @@ struct SensorEvent {
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // kCorrection: additive, odom
 };
 
+// The correction event of a measured T_odom_base (planar part, covariance turned from the right
+// perturbation into the additive one); throws naming `what` for a bad pose or covariance.
+inline SensorEvent correction_event(const avm_stamped_pose& measured, const char* what) {
+  SensorEvent e;
+  e.kind = SensorEvent::kCorrection;
+  e.stamp_ns = measured.stamp_ns;
+  e.pose = from_avm_pose(measured.pose, what);
+  e.covariance = right_to_additive(planar_block(measured.covariance, what), e.pose.yaw);
+  return e;
+}
+
 template <typename S>
 class SensorReplay {
  public:

@@ -150,17 +150,8 @@ void WheelMode::add_wheels(const avm_wheel_sample& sample) {
 }
 
 void WheelMode::require_after_correction(int64_t stamp_ns, const char* what) const {
-  if (has_correction_ && stamp_ns < correction_ns_) {
-    throw sdk::invalid_argument("fusion mode 'wheel': " + std::string(what) + " at " +
-                                std::to_string(stamp_ns) + " ns is before the last correction at " +
-                                std::to_string(correction_ns_) + " ns");
-  }
-  if (replay_.started() && stamp_ns < replay_.oldest_checkpoint_ns()) {
-    throw sdk::invalid_argument("fusion mode 'wheel': " + std::string(what) + " at " +
-                                std::to_string(stamp_ns) + " ns is older than the history held (" +
-                                std::to_string(replay_.oldest_checkpoint_ns()) +
-                                " ns on, history_s)");
-  }
+  check_in_history(name_, what, stamp_ns, has_correction_, correction_ns_, replay_.started(),
+                   replay_.started() ? replay_.oldest_checkpoint_ns() : 0);
 }
 
 avm_stamped_pose WheelMode::predict(int64_t stamp_ns) {
@@ -180,18 +171,12 @@ avm_stamped_pose WheelMode::predict(int64_t stamp_ns) {
 }
 
 void WheelMode::correct(const avm_stamped_pose& measured) {
-  const Pose2 m = from_avm_pose(measured.pose, "fusion mode 'wheel': correct");
-  const Eigen::Matrix3d P = planar_block(measured.covariance, "fusion mode 'wheel': correct");
+  const SensorEvent e = correction_event(measured, "fusion mode 'wheel': correct");
   require_after_correction(measured.stamp_ns, "correct");
   if (!replay_.started()) {
     throw sdk::invalid_argument("fusion mode 'wheel': correct at " +
                                 std::to_string(measured.stamp_ns) + " ns before any wheel sample");
   }
-  SensorEvent e;
-  e.kind = SensorEvent::kCorrection;
-  e.stamp_ns = measured.stamp_ns;
-  e.pose = m;
-  e.covariance = right_to_additive(P, m.yaw);
   replay_.add(e);
   has_correction_ = true;
   correction_ns_ = measured.stamp_ns;
