@@ -184,7 +184,11 @@ TEST_P(Conformance, IdenticalInputGivesIdenticalOutput) {
   if (!first) {
     GTEST_SKIP() << sdk::family_name(GetParam().family) << " has no exercise yet";
   }
-  EXPECT_EQ(*first, *exercise(a, rig)) << "the same instance, called twice";
+  // A fusion mode consumes one time-ordered stream: feeding the same stamps again is an
+  // out-of-order error by design, so only a second instance can repeat its workload.
+  if (GetParam().family != AVM_FAMILY_FUSION_MODE) {
+    EXPECT_EQ(*first, *exercise(a, rig)) << "the same instance, called twice";
+  }
   EXPECT_EQ(*first, *exercise(b, rig)) << "a second instance";
 }
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -98,6 +100,85 @@ std::string exercise_camera(const sdk::CameraModel& model) {
   return out;
 }
 
+// Two seconds standing still, then two seconds of a slow left turn: IMU at 200 Hz (gravity on z,
+// the turn's yaw rate), wheels at 50 Hz (rear pair faster on the right); predictions,
+// pre-integration (where the mode provides it) and state after each second.
+std::string exercise_fusion(const sdk::FusionMode& fusion) {
+  std::string out;
+  constexpr int64_t kMs = 1'000'000;
+  const auto moving = [](int64_t t_ms) { return t_ms >= 2000; };
+  std::array<int64_t, 4> ticks{0, 0, 0, 0};
+  for (int64_t t_ms = 0; t_ms <= 4000; t_ms += 5) {
+    avm_imu_sample imu{};
+    imu.stamp_ns = t_ms * kMs;
+    imu.accel[2] = 9.81;
+    imu.gyro[2] = moving(t_ms) ? 0.1 : 0.0;
+    fusion.add_imu(imu);
+    if (t_ms % 20 == 0) {
+      if (moving(t_ms)) {
+        ticks[0] += 2, ticks[1] += 2, ticks[2] += 2, ticks[3] += 3;
+      }
+      avm_wheel_sample wheels{};
+      wheels.stamp_ns = t_ms * kMs;
+      std::copy(ticks.begin(), ticks.end(), wheels.ticks);
+      wheels.valid_mask = 0xF;
+      fusion.add_wheels(wheels);
+    }
+    if (t_ms % 1000 == 0 && t_ms > 0) {
+      append(&out, fusion.predict(t_ms * kMs));
+      try {
+        append(&out, fusion.preintegrate((t_ms - 1000) * kMs, t_ms * kMs));
+        append(&out, fusion.state());
+      } catch (const sdk::Error& e) {
+        // Not provided, or not yet possible (the imu mode waits for its standstill): part of
+        // the output, so that it too must repeat.
+        EXPECT_TRUE(e.status() == AVM_ERROR_UNSUPPORTED || e.status() == AVM_ERROR_RUNTIME)
+            << e.what();
+        append(&out, e.status());
+      }
+    }
+  }
+  return out;
+}
+
+// A target of four marking lines (two classes) and the same scene seen from a pose 0.1 m and
+// 2° off the guess.
+std::string exercise_matcher(const sdk::Matcher& matcher) {
+  std::vector<avm_point> target;
+  const auto add_line = [&](double x0, double y0, double dx, double dy, uint8_t class_id) {
+    for (int i = 0; i <= 100; ++i) {
+      avm_point p{};
+      p.x = static_cast<float>(x0 + dx * i / 100.0);
+      p.y = static_cast<float>(y0 + dy * i / 100.0);
+      p.weight = 1.0f;
+      p.class_id = class_id;
+      target.push_back(p);
+    }
+  };
+  add_line(-4.0, 1.5, 8.0, 0.0, 1);
+  add_line(-4.0, -1.5, 8.0, 0.0, 1);
+  add_line(1.0, 1.5, 0.0, 3.0, 2);
+  add_line(-2.0, -4.5, 0.0, 3.0, 2);
+  const double yaw = 2.0 * M_PI / 180.0, c = std::cos(yaw), s = std::sin(yaw);
+  std::vector<avm_point> source = target;
+  for (avm_point& p : source) {  // source = T_target_source⁻¹ · target, T = (0.1, 0, 2°)
+    const double x = p.x - 0.1, y = p.y;
+    p.x = static_cast<float>(c * x + s * y);
+    p.y = static_cast<float>(-s * x + c * y);
+  }
+  matcher.set_target(avm_point_cloud_view{0, target.data(), target.size()});
+  const avm_pose guess{{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0, 1.0}};
+  const avm_match_result r =
+      matcher.match_target(avm_point_cloud_view{1, source.data(), source.size()}, guess);
+  std::string out;
+  append(&out, r);
+  const avm_match_result once = matcher.match(avm_point_cloud_view{1, source.data(), source.size()},
+                                              avm_point_cloud_view{0, target.data(), target.size()},
+                                              guess);
+  EXPECT_EQ(std::memcmp(&once, &r, sizeof(r)), 0) << "match() differs from set_target + match_target";
+  return out;
+}
+
 }  // namespace
 
 std::optional<std::string> exercise(const plugin::PluginInstance& instance, const sdk::Rig& rig) {
@@ -145,9 +226,13 @@ std::optional<std::string> exercise(const plugin::PluginInstance& instance, cons
       append_image(&out, bev);
       return out;
     }
+    case AVM_FAMILY_FUSION_MODE:
+      return exercise_fusion(instance.client<sdk::FusionMode, avm_fusion_mode_table>());
+    case AVM_FAMILY_MATCHER:
+      return exercise_matcher(instance.client<sdk::Matcher, avm_matcher_table>());
     default:
-      // Fusion modes, matchers, loop detectors and sources get their workloads with
-      // their first real plugins (their tables are provisional until then).
+      // Loop detectors and sources get their workloads with their first real plugins (their
+      // tables are provisional until then).
       return std::nullopt;
   }
 }
