@@ -107,6 +107,7 @@ class PipelineConsumer : public runtime::EventConsumer {
   const std::vector<io::StampedPose>& tracked() const { return tracked_; }
   const std::vector<frontend::Keyframe>& keyframes() const { return keyframes_; }
   const std::string& tracking_csv() const { return tracking_csv_; }
+  double tracking_s() const { return tracking_s_; }  // wall time in the tracker (timing.json)
   const std::vector<io::StampedPose>& truth() const { return truth_; }
 
  private:
@@ -156,7 +157,9 @@ class PipelineConsumer : public runtime::EventConsumer {
   }
 
   void track(const frontend::PerceptionFrame& frame) {
+    const auto start = std::chrono::steady_clock::now();
     const frontend::TrackedFrame& t = tracker_->track(frame.stamp_ns, frame.points);
+    tracking_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     tracked_.push_back(to_stamped_pose(t.stamp_ns, t.T_odom_base));
     if (t.keyframe_id >= 0) {
       frontend::Keyframe kf = tracker_->local_keyframes().back();
@@ -182,6 +185,7 @@ class PipelineConsumer : public runtime::EventConsumer {
   std::vector<io::StampedPose> tracked_;
   std::vector<frontend::Keyframe> keyframes_;
   std::string tracking_csv_;
+  double tracking_s_ = 0.0;
   int64_t points_ = 0;
   int64_t images_ = 0;
   std::vector<io::StampedPose> trajectory_;
@@ -467,6 +471,9 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
   execution["fusion_library"] = fusion ? fusion->library().path() : "";
   if (perception) {
     execution["perception"] = perception->timing();
+  }
+  if (tracker) {
+    execution["tracking_s"] = consumer.tracking_s();  // prediction, matching, keyframes
   }
   report.timing = std::move(execution);
   return report;

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: Apache-2.0
+// Copyright 2026 The avm-slam Authors
+//
+// Tracking (tracker.h) in the synthetic corridor of parallel lines only: the matcher
+// (icp_line) flags every match degenerate, the lateral offset and the heading are corrected,
+// and the along-line motion is the prediction's. The prediction is test_fusion_mode's wheel
+// odometry, 10 % fast and turning slightly (the right wheel's ticks come faster), so that both
+// the along-line error (kept) and the lateral/heading error (corrected) are visible.
+#include "framework/frontend/tracker.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "framework/plugin/plugin_registry.h"
+
+namespace avm::frontend {
+namespace {
+
+const plugin::PluginRegistry& registry() {
+  static const plugin::PluginRegistry r = [] {
+    plugin::DiscoveryOptions o;
+    o.plugin_dirs = {std::string(AVM_TEST_PLUGIN_DIR) + "/runtime", AVM_PLUGIN_OUTPUT_DIR};
+    o.use_environment = o.use_executable_dir = o.use_install_prefix = false;
+    o.probe_in_child = false;
+    return plugin::PluginRegistry::discover(o);
+  }();
+  return r;
+}
+
+constexpr double kSpeed = 1.0;           // [m/s] true, along odom x
+constexpr double kPredictedScale = 1.1;  // the wheels' speed is 10 % high
+constexpr double kTrack = 1.6;           // [m] test_fusion_mode's default
+constexpr double kMetresPerTick = 2.0 * M_PI * 0.3 / 4096.0;  // its default radius and ticks
+
+// The corridor in odom: two lane lines along x at y = ±1.5 m, a point every 2 cm.
+std::vector<avm_point> frame_points(double x_true) {
+  std::vector<avm_point> out;
+  for (double y : {-1.5, 1.5}) {
+    for (double x = -30.0; x <= 60.0; x += 0.02) {
+      const double bx = x - x_true;
+      if (bx < -7.0 || bx > 10.0) continue;  // the BEV footprint
+      avm_point p{};
+      p.x = static_cast<float>(bx);
+      p.y = static_cast<float>(y);
+      p.weight = 1.0f;
+      p.class_id = 1;
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
+TEST(TrackerTest, ACorridorOfParallelLinesKeepsThePredictedAlongLineMotion) {
+  sdk::ParamSet fusion_params;
+  fusion_params.set("mode", sdk::ParamValue::Enum("wheel"));
+  const plugin::PluginInstance fusion_instance =
+      registry().create(AVM_FAMILY_FUSION_MODE, "test_fusion_mode", fusion_params, {});
+  const plugin::PluginInstance matcher_instance =
+      registry().create(AVM_FAMILY_MATCHER, "icp_line", {}, {});
+  const auto fusion = fusion_instance.client<sdk::FusionMode, avm_fusion_mode_table>();
+  const auto matcher = matcher_instance.client<sdk::Matcher, avm_matcher_table>();
+  Tracker tracker(TrackerOptions{}, &fusion, &matcher, Footprint{-7.0, 10.0, -7.0, 7.0});
+
+  // Wheels at 50 Hz: rear left at 1.1 m/s, rear right 0.5 % faster (a false left turn).
+  const double left = kSpeed * kPredictedScale, right = left * 1.005;
+  const double yaw_rate = (right - left) / kTrack;
+  int64_t ticks_left = 0, ticks_right = 0;
+  double predicted_x = 0.0;
+  int matched = 0, degenerate = 0;
+  for (int k = 0; k <= 500; ++k) {  // 10 s
+    const int64_t stamp = static_cast<int64_t>(k) * 20'000'000;
+    ticks_left = std::llround(left * k * 0.02 / kMetresPerTick);
+    ticks_right = std::llround(right * k * 0.02 / kMetresPerTick);
+    fusion.add_wheels(avm_wheel_sample{stamp, {0, 0, ticks_left, ticks_right}, 0xC});
+    if (k % 5 != 0 || k == 0) continue;  // frames at 10 Hz
+    const double x_true = kSpeed * k * 0.02;
+    const std::vector<avm_point> pts = frame_points(x_true);
+    const TrackedFrame& t = tracker.track(stamp, {stamp, pts.data(), pts.size()});
+    if (t.attempted) {
+      matched += t.matched ? 1 : 0;
+      degenerate += t.match.degenerate != 0 ? 1 : 0;
+    }
+    predicted_x = t.T_odom_base.translation().x();
+    const double yaw = std::atan2(t.T_odom_base.linear()(1, 0), t.T_odom_base.linear()(0, 0));
+    if (t.matched) {
+      EXPECT_NEAR(t.T_odom_base.translation().y(), 0.0, 0.02) << "frame " << k;
+      EXPECT_NEAR(yaw, 0.0, 2e-3) << "frame " << k;
+    }
+  }
+  EXPECT_GT(matched, 90);
+  EXPECT_EQ(degenerate, matched);
+  // Along the lines the tracked motion is the wheels' 1.1 m/s (the truth moved 10 m); the
+  // unmodelled turn (yaw_rate) bends the prediction a little, which the matches undo.
+  EXPECT_NEAR(predicted_x, 10.0 * (left + right) / 2.0, 0.05);
+  EXPECT_GT(yaw_rate, 0.0);
+}
+
+}  // namespace
+}  // namespace avm::frontend
