@@ -12,4 +12,8 @@ target_link_libraries(avm-slam PRIVATE avm_dataset avm_backend avm_pipeline avm_
                       spdlog::spdlog)
 target_compile_definitions(avm-slam PRIVATE AVM_VERSION="${PROJECT_VERSION}"
                            AVM_GIT_SHA="${AVM_GIT_SHA}")
+# CLI11 and nlohmann-json are header-only and most of each command's compile time: parse them
+# once for the whole program.
+target_precompile_headers(avm-slam PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <filesystem>
+                          <iostream> <string> <vector>)
 install(TARGETS avm-slam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
