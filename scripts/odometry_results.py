@@ -6,7 +6,7 @@
 Usage: scripts/odometry_results.py [--avm-slam build/release/bin/avm-slam] [--out docs/results.md]
                                    [--threads 2] [--quick]
 
-Runs `avm-slam run --config configs/odometry_600m.yaml` for each fusion mode (wheel, imu,
+Runs `avm-slam run --config configs/odometry_500m.yaml` for each fusion mode (wheel, imu,
 imu_wheel), once with the fusion prediction alone (no segmenter, so no matching) and once
 tracked (the prediction refined by icp_line), and tabulates the accuracy line `avm-slam run`
 prints (framework/eval/run_accuracy.h: SE(2)-aligned ATE, end-point drift, RPE over 100 m of
@@ -23,7 +23,7 @@ import tempfile
 from results_sections import write_section
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-CONFIG = "configs/odometry_600m.yaml"
+CONFIG = "configs/odometry_500m.yaml"
 MODES = ["wheel", "imu", "imu_wheel"]
 VARIANTS = [("prediction alone", ["frontend.segmenter.plugin=", "frontend.matcher.plugin="]),
             ("+ icp_line", [])]
@@ -85,8 +85,8 @@ def main():
     lines = [
         "## Odometry",
         "",
-        "Written by `scripts/odometry_results.py`. `configs/odometry_600m.yaml`: seed 1, the",
-        "default garage, a generated route of about 600 m, the tests' reduced-resolution rig (677",
+        "Written by `scripts/odometry_results.py`. `configs/odometry_500m.yaml`: seed 1, the",
+        "default garage, a generated route of about 510 m, the tests' reduced-resolution rig (677",
         "× 816 BEV, 2.1 cm per pixel) with the simulator's calibration errors and its systematic",
         "wheel errors (radius error, slip in turns) on. Each fusion mode alone (its prediction at",
         "every BEV frame) and tracked (the prediction refined by `icp_line` against the local map",

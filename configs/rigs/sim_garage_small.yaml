@@ -2,7 +2,7 @@
 # Copyright 2026 The avm-slam Authors
 #
 # The garage simulator's car at reduced resolution (the tests' rig, tests/data/sim, and the
-# odometry drive, configs/odometry_600m.yaml): cameras 320 x 240, the BEV
+# odometry drive, configs/odometry_500m.yaml): cameras 320 x 240, the BEV
 # 677 x 816 at twice the paper's metres per pixel; 24 frames/s of fisheyes, BEV and truth
 # images on 2 threads (docs/simulator.md). Otherwise configs/rigs/sim_garage.yaml: four
 # fisheye cameras on a typical saloon

@@ -2,11 +2,11 @@
 # Copyright 2026 The avm-slam Authors
 #
 # The odometry drive of docs/results.md (scripts/odometry_results.py): the default garage
-# (220 x 110 m), a generated route of about 600 m, the reduced-resolution rig
+# (220 x 110 m), a generated route of about 510 m, the reduced-resolution rig
 # (rigs/sim_garage_small.yaml: a 677 x 816 BEV at 2.1 cm per pixel, the resolution the tests
 # use), the front-end of configs/default.yaml. Swap the fusion mode or the matcher in one line:
-#   avm-slam run --config configs/odometry_600m.yaml --set fusion.plugin=wheel
-#   avm-slam run --config configs/odometry_600m.yaml --set frontend.matcher.plugin=
+#   avm-slam run --config configs/odometry_500m.yaml --set fusion.plugin=wheel
+#   avm-slam run --config configs/odometry_500m.yaml --set frontend.matcher.plugin=
 config_version: 1
 seed: 1
 rig:
@@ -17,7 +17,7 @@ source:
     rig: rigs/sim_garage_small.yaml
     seed: 1
     streams: [bev, imu, wheels, ground_truth]
-    target_length_m: 600   # [m] the generated route comes out within -4%..0% of it
+    target_length_m: 520   # [m] the generated route comes out within -4%..0% of it
     difficulty_report: false
 fusion:
   plugin: imu_wheel        # wheel | imu | imu_wheel
@@ -29,5 +29,5 @@ frontend:
   matcher:
     plugin: icp_line       # icp_line | icp_point; "" = the fusion prediction alone
 output:
-  run_dir: runs/odometry_600m
+  run_dir: runs/odometry_500m
   save_label_images_every: 0
