@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "command_runner.h"
@@ -85,6 +86,25 @@ TEST(TrackingDrive, FusionModesAndMatchersSwapInOneLine) {
   const DriveRun imu = run("imu", short_drive + "--set fusion.plugin=imu");
   ASSERT_EQ(imu.command.exit_code, 0) << imu.command.err;
   EXPECT_THAT(imu.command.out, HasSubstr("matched by icp_line"));
+}
+
+// Every shipped configuration validates against the built plugins (`--print-config` runs the
+// full check), so a renamed key or plugin cannot leave one behind. Loop detectors come with the
+// back-end: a configuration naming one is only allowed to fail on that.
+TEST(TrackingDrive, EveryShippedConfigurationValidates) {
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(AVM_SOURCE_DIR) +
+                                                               "/configs")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const CommandResult r =
+        run_avm_slam("run --config " + entry.path().string() + kPlugins + " --print-config");
+    if (r.exit_code != 0 && r.err.find("unknown loop_detector plugin") != std::string::npos) {
+      continue;
+    }
+    EXPECT_EQ(r.exit_code, 0) << entry.path() << ": " << r.err;
+    ++checked;
+  }
+  EXPECT_GE(checked, 5);
 }
 
 }  // namespace
