@@ -4,14 +4,15 @@
 """Writes the odometry section of docs/results.md from measured figures (never edit by hand).
 
 Usage: scripts/odometry_results.py [--avm-slam build/release/bin/avm-slam] [--out docs/results.md]
-                                   [--threads 2] [--quick]
+                                   [--threads 2] [--modes wheel,imu,imu_wheel] [--quick]
 
 Runs `avm-slam run --config configs/odometry_500m.yaml` for each fusion mode (wheel, imu,
 imu_wheel), once with the fusion prediction alone (no segmenter, so no matching) and once
 tracked (the prediction refined by icp_line), and tabulates the accuracy line `avm-slam run`
 prints (framework/eval/run_accuracy.h: SE(2)-aligned ATE, end-point drift, RPE over 100 m of
 ground-truth path). Every figure in the section comes from the commands it lists verbatim.
---quick drives 60 s instead of the whole route (a smoke test of the script).
+--modes runs a subset (the table then says which modes were not run); --quick drives 60 s
+instead of the whole route (a smoke test of the script).
 """
 import argparse
 import os
@@ -55,12 +56,16 @@ def main():
     parser.add_argument("--avm-slam", default=os.path.join(ROOT, "build/release/bin/avm-slam"))
     parser.add_argument("--out", default=os.path.join(ROOT, "docs/results.md"))
     parser.add_argument("--threads", default="2")
+    parser.add_argument("--modes", default=",".join(MODES))
     parser.add_argument("--quick", action="store_true")
     args = parser.parse_args()
+    modes = [m for m in args.modes.split(",") if m]
+    if not modes or any(m not in MODES for m in modes):
+        sys.exit(f"--modes: expected a comma-separated subset of {','.join(MODES)}")
 
     rows, commands = [], []
     with tempfile.TemporaryDirectory() as tmp:
-        for mode in MODES:
+        for mode in modes:
             for name, sets in VARIANTS:
                 command = [os.path.relpath(args.avm_slam, ROOT), "run", "--config", CONFIG,
                            "--threads", args.threads, "--set", f"fusion.plugin={mode}"]
@@ -103,8 +108,10 @@ def main():
         lines.append(f"| `{mode}` | {name} | {fmt(a['length'], 1)} m | {fmt(a['ate'], 3)} m | "
                      f"{fmt(a['drift'], 2)} % | {fmt(a['rpe'], 3)} m ({fmt(a['rpe_pct'], 2)} %) | "
                      f"{fmt(a['rpe_deg'], 2)}° | {matched} |")
+    not_run = [m for m in MODES if m not in modes]
     lines += [
         "",
+        ("Not run this time: " + ", ".join(f"`{m}`" for m in not_run) + ".") if not_run else "",
         "RPE/100 m of `imu_wheel` + `icp_line` over `imu_wheel` alone: "
         + ("–" if ratio is None else f"{ratio:.2f}") + " (the issue asks ≤ 0.5).",
         "`imu` alone is strapdown integration of the accelerometer (no wheels, no corrections),",
