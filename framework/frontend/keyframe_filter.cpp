@@ -12,21 +12,33 @@ namespace {
 constexpr int kFootprintSamples = 32;  // per side of the footprint's sample grid
 constexpr int64_t kCellOffset = int64_t{1} << 23;  // cell indices biased to be non-negative
 
+bool counts(uint8_t class_id) { return class_id != 0 && class_id != 255; }
+
+}  // namespace
+
 double planar_yaw(const Eigen::Isometry3d& T) {
   return std::atan2(T.linear()(1, 0), T.linear()(0, 0));
 }
 
-// The planar part of T (x, y, yaw), as an isometry in the plane.
-Eigen::Isometry3d planar(const Eigen::Isometry3d& T) {
+Eigen::Isometry3d planar_part(const Eigen::Isometry3d& T) {
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
   out.linear() = Eigen::AngleAxisd(planar_yaw(T), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   out.translation() = Eigen::Vector3d(T.translation().x(), T.translation().y(), 0.0);
   return out;
 }
 
-bool counts(uint8_t class_id) { return class_id != 0 && class_id != 255; }
-
-}  // namespace
+bool class_cell_key(double x, double y, uint8_t class_id, double inverse_cell_m, uint64_t* key) {
+  const double cx = std::floor(x * inverse_cell_m);
+  const double cy = std::floor(y * inverse_cell_m);
+  if (!(std::abs(cx) < static_cast<double>(kCellOffset) &&
+        std::abs(cy) < static_cast<double>(kCellOffset))) {
+    return false;
+  }
+  const auto ix = static_cast<uint64_t>(static_cast<int64_t>(cx) + kCellOffset);
+  const auto iy = static_cast<uint64_t>(static_cast<int64_t>(cy) + kCellOffset);
+  *key = (ix << 32) | (iy << 8) | class_id;
+  return true;
+}
 
 std::vector<std::string> validate(const KeyframeFilterOptions& o) {
   std::vector<std::string> problems;
@@ -87,15 +99,10 @@ std::vector<uint64_t> KeyframeFilter::cells(const Eigen::Isometry3d& T_k_f,
     const avm_point& p = points[i];
     if (!counts(p.class_id)) continue;
     const Eigen::Vector3d q = T_k_f * Eigen::Vector3d(p.x, p.y, 0.0);
-    const double cx = std::floor(q.x() * inv);
-    const double cy = std::floor(q.y() * inv);
-    if (!(std::abs(cx) < static_cast<double>(kCellOffset) &&
-          std::abs(cy) < static_cast<double>(kCellOffset))) {
-      continue;  // non-finite or thousands of km away: no cell
+    uint64_t key = 0;
+    if (class_cell_key(q.x(), q.y(), p.class_id, inv, &key)) {
+      out.push_back(key);
     }
-    const auto ix = static_cast<uint64_t>(static_cast<int64_t>(cx) + kCellOffset);
-    const auto iy = static_cast<uint64_t>(static_cast<int64_t>(cy) + kCellOffset);
-    out.push_back((ix << 32) | (iy << 8) | p.class_id);
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -129,7 +136,7 @@ KeyframeDecision KeyframeFilter::measure(const Eigen::Isometry3d& T_odom_base,
     d.difference = 1.0;
     return d;
   }
-  const Eigen::Isometry3d T_k_f = planar(T_odom_keyframe_).inverse() * planar(T_odom_base);
+  const Eigen::Isometry3d T_k_f = planar_part(T_odom_keyframe_).inverse() * planar_part(T_odom_base);
   const std::vector<uint64_t> frame_cells = cells(T_k_f, points, count);
   const auto min_points = static_cast<size_t>(options_.min_points);
   if (frame_cells.empty() || count < min_points || keyframe_points_ < min_points ||
@@ -153,7 +160,7 @@ KeyframeDecision KeyframeFilter::consider(int64_t stamp_ns, const Eigen::Isometr
     d.keyframe = true;
     d.reason = KeyframeReason::kFirst;
   } else {
-    const Eigen::Isometry3d T_k_f = planar(T_odom_keyframe_).inverse() * planar(T_odom_base);
+    const Eigen::Isometry3d T_k_f = planar_part(T_odom_keyframe_).inverse() * planar_part(T_odom_base);
     const double translation = T_k_f.translation().head<2>().norm();
     const double rotation_deg = std::abs(planar_yaw(T_k_f)) * 180.0 / M_PI;
     const double interval_s = static_cast<double>(stamp_ns - keyframe_stamp_ns_) * 1e-9;

@@ -53,6 +53,15 @@ struct Footprint {
   bool empty() const { return x_max <= x_min || y_max <= y_min; }
 };
 
+// The planar part (x, y, yaw) of T, and its yaw: estimation is SE(2) (DESIGN §5).
+Eigen::Isometry3d planar_part(const Eigen::Isometry3d& T);
+double planar_yaw(const Eigen::Isometry3d& T);
+
+// The key of the class-aware floor cell holding (x, y) [m] for class `class_id`, with cells of
+// 1 / inverse_cell_m metres: (⌊x/s⌋, ⌊y/s⌋, class) packed so that keys sort by x cell, y cell,
+// class. False for a non-finite point or one thousands of km away (no cell).
+bool class_cell_key(double x, double y, uint8_t class_id, double inverse_cell_m, uint64_t* key);
+
 // The rectangle the BEV image covers, from its pixel edges.
 Footprint bev_footprint(const rig::BevGeometry& bev);
 

@@ -11,17 +11,8 @@
 namespace avm::frontend {
 namespace {
 
-// The planar part (x, y, yaw) of T: estimation is SE(2) (DESIGN §5).
-Eigen::Isometry3d planar(const Eigen::Isometry3d& T) {
-  const double yaw = std::atan2(T.linear()(1, 0), T.linear()(0, 0));
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  out.translation() = Eigen::Vector3d(T.translation().x(), T.translation().y(), 0.0);
-  return out;
-}
-
 Eigen::Isometry3d predicted(const sdk::FusionMode& fusion, int64_t stamp_ns) {
-  return planar(rig::from_avm_pose(fusion.predict(stamp_ns).pose));
+  return planar_part(rig::from_avm_pose(fusion.predict(stamp_ns).pose));
 }
 
 }  // namespace
@@ -34,7 +25,6 @@ std::vector<avm_point> voxel_filter(const avm_point* points, size_t count, doubl
     }
     return out;
   }
-  constexpr int64_t kOffset = int64_t{1} << 23;
   struct Entry {
     uint64_t key;
     uint32_t index;
@@ -44,15 +34,11 @@ std::vector<avm_point> voxel_filter(const avm_point* points, size_t count, doubl
   const double inv = 1.0 / voxel_m;
   for (size_t i = 0; i < count; ++i) {
     const avm_point& p = points[i];
-    const double cx = std::floor(p.x * inv);
-    const double cy = std::floor(p.y * inv);
-    if (p.class_id == 0 || p.class_id == 255 || !(std::abs(cx) < kOffset) ||
-        !(std::abs(cy) < kOffset)) {
-      continue;
+    uint64_t key = 0;
+    if (p.class_id != 0 && p.class_id != 255 &&
+        class_cell_key(p.x, p.y, p.class_id, inv, &key)) {
+      entries.push_back({key, static_cast<uint32_t>(i)});
     }
-    const auto ix = static_cast<uint64_t>(static_cast<int64_t>(cx) + kOffset);
-    const auto iy = static_cast<uint64_t>(static_cast<int64_t>(cy) + kOffset);
-    entries.push_back({(ix << 32) | (iy << 8) | p.class_id, static_cast<uint32_t>(i)});
   }
   std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
     return a.key != b.key ? a.key < b.key : a.index < b.index;
@@ -129,7 +115,7 @@ const TrackedFrame& Tracker::track(int64_t stamp_ns, const avm_point_cloud_view&
     ++stats_.attempted;
     if (frame.match.converged != 0) {
       frame.matched = true;
-      frame.T_odom_base = planar(rig::from_avm_pose(frame.match.T_target_source));
+      frame.T_odom_base = planar_part(rig::from_avm_pose(frame.match.T_target_source));
       ++stats_.matched;
       stats_.degenerate += frame.match.degenerate != 0 ? 1 : 0;
       score_sum_ += frame.match.score;

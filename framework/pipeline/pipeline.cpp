@@ -162,9 +162,16 @@ class PipelineConsumer : public runtime::EventConsumer {
     tracking_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     tracked_.push_back(to_stamped_pose(t.stamp_ns, t.T_odom_base));
     if (t.keyframe_id >= 0) {
-      frontend::Keyframe kf = tracker_->local_keyframes().back();
-      kf.points.clear();  // the run directory lists keyframes; their points go to the map
-      keyframes_.push_back(std::move(kf));
+      // The run directory lists keyframes; their points go to the map, not here.
+      const frontend::Keyframe& kf = tracker_->local_keyframes().back();
+      frontend::Keyframe listed;
+      listed.id = kf.id;
+      listed.stamp_ns = kf.stamp_ns;
+      listed.T_odom_base = kf.T_odom_base;
+      listed.reason = kf.reason;
+      listed.difference = kf.difference;
+      listed.point_count = kf.point_count;
+      keyframes_.push_back(std::move(listed));
     }
     const avm_match_result& m = t.match;
     char line[320];
