@@ -93,9 +93,17 @@ output:
   save_label_images_every: 50   # every n-th perception frame's labels (+ flare mask, truth)
                                 # into the run directory; 0 = none
   save_mapping_input: false     # mapping_input.avmkf, for `avm-slam map --from` to replay
-  dds:
+  dds:                     # docs/dds.md
     enabled: false         # publish pose, odometry, tf, status and map over Cyclone DDS
-    domain_id: 0
+    domain_id: -1          # -1 = $ROS_DOMAIN_ID when set, else 0
+    topic_prefix: avm_slam # rt/avm_slam/pose, .../odom, .../status, .../map; tf on rt/tf
+    peers: [127.0.0.1]     # unicast discovery; [] = Cyclone's config ($CYCLONEDDS_URI, multicast)
+    publish_odom_tf: false # odom -> base_link on rt/tf too (map -> odom always)
+    deadline_s: 0.3        # deadline QoS of pose and odometry: about three frame periods
+    queue_capacity: 64     # frames waiting for the publishing thread; the oldest is dropped
+    wait_for_subscribers: 0   # before the run, wait for this many pose subscribers ...
+    wait_timeout_s: 10.0      # ... at most this long, then start with a warning
+    linger_s: 0.0          # after the run, stay this long for late subscribers
 
 classes:                   # semantic classes (DESIGN §5); id 255 is reserved for "ignore"
   - {id: 0, name: background, spq_weight: 0.0}

@@ -3,7 +3,7 @@
 include(AvmTesting)
 add_subdirectory(plugins)
 add_subdirectory(sdk)
-foreach(_area io eval plugin config rig runtime frontend backend mapping pipeline dataset app)
+foreach(_area io eval plugin config rig runtime frontend backend mapping dds pipeline dataset app)
   add_subdirectory(framework/${_area})
 endforeach()
 add_subdirectory(conformance)

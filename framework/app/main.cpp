@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "avm/sdk/abi.h"
+#include "framework/app/echo_command.h"
 #include "framework/app/eval_perception_command.h"
 #include "framework/app/exit_codes.h"
 #include "framework/app/map_command.h"
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
   add_optimize_command(app, &exit_code);
   add_simulate_command(app, &exit_code);
   add_eval_perception_command(app, &exit_code);
+  add_echo_command(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

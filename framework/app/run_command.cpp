@@ -130,6 +130,9 @@ int run(const RunOptions& options) {
   }
   pipeline_options.save_label_images_every = c.output.save_label_images_every;
   pipeline_options.save_mapping_input = c.output.save_mapping_input;
+  if (c.output.dds.enabled) {
+    pipeline_options.dds = pipeline::dds_run_options(c.output.dds);
+  }
   pipeline_options.init.timeout_s = c.init.timeout_s;
   pipeline_options.reorder.reorder_window_ns =
       static_cast<int64_t>(std::llround(c.runtime.reorder_window_s * 1e9));

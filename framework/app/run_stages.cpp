@@ -16,6 +16,7 @@ struct Stage {
 
 std::vector<std::string> stages_not_built(const config::Config& c) {
   const char* backend_off = c.backend.enabled ? "" : "backend.enabled: false";
+  const char* dds_off = c.output.dds.enabled ? "" : "output.dds.enabled: false";
   const Stage stages[] = {
       {"source", &c.source},
       {"fusion", &c.fusion},
@@ -26,7 +27,7 @@ std::vector<std::string> stages_not_built(const config::Config& c) {
       {"submaps", nullptr, true, backend_off},
       {"loop detection", &c.backend.loop_detector},
       {"pose graph", nullptr, true, backend_off},
-      {"DDS output", nullptr, false},
+      {"DDS output", nullptr, true, dds_off},
   };
   std::vector<std::string> out;
   for (const Stage& s : stages) {

@@ -96,7 +96,11 @@ bool operator==(const BackendOptions& a, const BackendOptions& b) {
 }
 
 bool operator==(const DdsOptions& a, const DdsOptions& b) {
-  return a.enabled == b.enabled && a.domain_id == b.domain_id;
+  return a.enabled == b.enabled && a.domain_id == b.domain_id &&
+         a.topic_prefix == b.topic_prefix && a.peers == b.peers &&
+         a.publish_odom_tf == b.publish_odom_tf && a.deadline_s == b.deadline_s &&
+         a.queue_capacity == b.queue_capacity && a.wait_for_subscribers == b.wait_for_subscribers &&
+         a.wait_timeout_s == b.wait_timeout_s && a.linger_s == b.linger_s;
 }
 
 bool operator==(const OutputOptions& a, const OutputOptions& b) {

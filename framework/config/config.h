@@ -113,9 +113,19 @@ struct BackendOptions {
   PoseGraphOptions pose_graph;
 };
 
+// docs/dds.md.
 struct DdsOptions {
   bool enabled = false;  // publish pose, odometry, tf, status, map
-  int domain_id = 0;
+  int domain_id = -1;    // -1: $ROS_DOMAIN_ID when set, else 0
+  std::string topic_prefix = "avm_slam";  // rt/<prefix>/pose, ...; rt/tf always
+  // Unicast discovery peers; [] = Cyclone's own configuration ($CYCLONEDDS_URI or multicast).
+  std::vector<std::string> peers = {"127.0.0.1"};
+  bool publish_odom_tf = false;  // odom → base_link on rt/tf besides map → odom
+  double deadline_s = 0.3;       // pose and odometry deadline QoS [s]
+  int queue_capacity = 64;       // frames waiting for the publishing thread (oldest dropped)
+  int wait_for_subscribers = 0;  // before the run: pose subscribers to wait for
+  double wait_timeout_s = 10.0;  // ... at most this long [s]
+  double linger_s = 0.0;         // after the run: stay for late joiners this long [s]
 };
 
 struct OutputOptions {

@@ -142,6 +142,14 @@ Config config_of(const DocNode& e) {
   const DocNode& dds = map_at(out, "dds");
   c.output.dds.enabled = bool_at(dds, "enabled");
   c.output.dds.domain_id = static_cast<int>(int_at(dds, "domain_id"));
+  c.output.dds.topic_prefix = string_at(dds, "topic_prefix");
+  c.output.dds.peers = string_list_at(dds, "peers");
+  c.output.dds.publish_odom_tf = bool_at(dds, "publish_odom_tf");
+  c.output.dds.deadline_s = double_at(dds, "deadline_s");
+  c.output.dds.queue_capacity = static_cast<int>(int_at(dds, "queue_capacity"));
+  c.output.dds.wait_for_subscribers = static_cast<int>(int_at(dds, "wait_for_subscribers"));
+  c.output.dds.wait_timeout_s = double_at(dds, "wait_timeout_s");
+  c.output.dds.linger_s = double_at(dds, "linger_s");
 
   c.classes.clear();
   for (const auto& item : e.at("classes").items) {

@@ -190,8 +190,41 @@ Field build() {
                    "dds", "publishing over Cyclone DDS",
                    {value_field(ParamSpec::Bool("enabled", out.dds.enabled,
                                                 "publish pose, odometry, tf, status and map")),
-                    value_field(ParamSpec::Int("domain_id", out.dds.domain_id, "", "the DDS domain")
-                                    .range(0, 232))})}),
+                    value_field(ParamSpec::Int("domain_id", out.dds.domain_id, "",
+                                               "the DDS domain; -1 = $ROS_DOMAIN_ID when set, "
+                                               "else 0")
+                                    .range(-1, 232)),
+                    value_field(ParamSpec::String("topic_prefix", out.dds.topic_prefix,
+                                                  "topics rt/<prefix>/pose, odom, status, map "
+                                                  "(tf: rt/tf); \"\" = none")),
+                    value_field(ParamSpec::StringList("peers", out.dds.peers,
+                                                      "unicast discovery peers; [] = Cyclone's "
+                                                      "configuration ($CYCLONEDDS_URI, "
+                                                      "multicast)")),
+                    value_field(ParamSpec::Bool("publish_odom_tf", out.dds.publish_odom_tf,
+                                                "odom → base_link on rt/tf besides map → odom")),
+                    value_field(ParamSpec::Double("deadline_s", out.dds.deadline_s, "s",
+                                                  "deadline QoS of pose and odometry: about "
+                                                  "three frame periods")
+                                    .range(0.001, 3600.0)),
+                    value_field(ParamSpec::Int("queue_capacity", out.dds.queue_capacity, "",
+                                               "frames waiting for the publishing thread; "
+                                               "the oldest is dropped when full")
+                                    .range(1, 100000)),
+                    value_field(ParamSpec::Int("wait_for_subscribers",
+                                               out.dds.wait_for_subscribers, "",
+                                               "before the run, wait for this many pose "
+                                               "subscribers")
+                                    .range(0, 1000)),
+                    value_field(ParamSpec::Double("wait_timeout_s", out.dds.wait_timeout_s, "s",
+                                                  "longest wait for them; then the run starts "
+                                                  "with a warning")
+                                    .range(0.0, 3600.0)),
+                    value_field(ParamSpec::Double("linger_s", out.dds.linger_s, "s",
+                                                  "after the run, stay this long for late "
+                                                  "subscribers (status and map are "
+                                                  "transient-local)")
+                                    .range(0.0, 3600.0))})}),
           records_field(
               "classes", "semantic classes (DESIGN §5); id 255 is reserved for ignore",
               {value_field(

@@ -133,6 +133,7 @@ void MappingStage::work() {
       const auto start = frontend::StageTimer::Clock::now();
       mapper_.add_keyframe(keyframe);
       time_.add_since(start);
+      if (observer_) observer_(mapper_, keyframe.stamp_ns);
     } catch (...) {
       const std::lock_guard<std::mutex> lock(mutex_);
       failure_ = std::current_exception();
@@ -201,6 +202,7 @@ void MappingStage::add(const mapping::MappingKeyframe& keyframe) {
   if (!asynchronous_) {
     mapper_.add_keyframe(keyframe);
     time_.add_since(start);
+    if (observer_) observer_(mapper_, keyframe.stamp_ns);
     return;
   }
   rethrow_worker_failure();
@@ -227,6 +229,9 @@ void MappingStage::finish(const std::vector<io::StampedPose>& tracked,
   const auto start = frontend::StageTimer::Clock::now();
   mapper_.finish();
   time_.add_since(start);
+  if (observer_ && mapper_.stats().keyframes > 0) {
+    observer_(mapper_, tracked.empty() ? 0 : tracked.back().stamp_ns);
+  }
 
   std::vector<io::StampedPose> in_map;
   in_map.reserve(tracked.size());

@@ -35,6 +35,7 @@
 #include <cstdint>
 #include <deque>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -76,6 +77,13 @@ class MappingStage {
   // trajectory.tum's content.
   void finish(const std::vector<io::StampedPose>& tracked, const io::RunDirectory& run);
 
+  // Called with the Mapper after each keyframe it took and after finish()'s last optimization,
+  // on the thread that runs the Mapper (the worker, asynchronous): the live outputs
+  // (live_outputs.h) read the map there. `stamp_ns`: the keyframe's, or the last tracked
+  // pose's. Set before the first add().
+  using Observer = std::function<void(const mapping::Mapper& mapper, int64_t stamp_ns)>;
+  void set_observer(Observer observer) { observer_ = std::move(observer); }
+
   // summary.json's "mapping" and timing.json's "mapping" (after finish()).
   nlohmann::json summary() const;
   nlohmann::json timing() const;
@@ -89,6 +97,7 @@ class MappingStage {
   const sdk::FusionMode* fusion_;
   void write_loop_report(const io::RunDirectory& run) const;
 
+  Observer observer_;
   bool kinematic_enabled_ = true;  // backend.kinematic_constraints
   bool loop_detection_ = false;
   std::optional<mapping::KeyframeLogWriter> input_log_;  // with record_input

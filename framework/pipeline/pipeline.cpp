@@ -9,6 +9,9 @@
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
+#include <thread>
+
+#include <spdlog/spdlog.h>
 
 #include "avm/sdk/sdk.h"
 #include "framework/config/registry_plugin_schemas.h"
@@ -17,6 +20,7 @@
 #include "framework/frontend/tracker.h"
 #include "framework/io/stamped_pose.h"
 #include "framework/pipeline/label_samples.h"
+#include "framework/pipeline/live_outputs.h"
 #include "framework/pipeline/loop_closure.h"
 #include "framework/pipeline/mapping_stage.h"
 #include "framework/rig/rig_loader.h"
@@ -57,13 +61,14 @@ class PipelineConsumer : public runtime::EventConsumer {
  public:
   PipelineConsumer(const sdk::FusionMode* fusion, runtime::InitializationGate* gate,
                    frontend::Perception* perception, frontend::Tracker* tracker,
-                   MappingStage* mapping, LabelSamples* samples)
+                   MappingStage* mapping, LabelSamples* samples, LiveOutputs* live)
       : fusion_(fusion),
         gate_(gate),
         perception_(perception),
         tracker_(tracker),
         mapping_(mapping),
-        samples_(samples) {}
+        samples_(samples),
+        live_(live) {}
 
   void consume(const runtime::SensorEvent& event) override {
     if (gate_ != nullptr) {
@@ -90,6 +95,11 @@ class PipelineConsumer : public runtime::EventConsumer {
           const avm_stamped_pose T_odom_base = fusion_->predict(event.stamp_ns);
           check_pose(T_odom_base, event.stamp_ns);
           trajectory_.push_back(to_stamped_pose(T_odom_base));
+          if (live_ != nullptr && tracker_ == nullptr) {
+            live_->on_pose(event.stamp_ns, rig::from_avm_pose(T_odom_base.pose), false);
+          }
+        } else if (live_ != nullptr && gate_ != nullptr && !gate_->initialized()) {
+          live_->on_unposed_frame(event.stamp_ns);
         }
         perceive(event);
         break;
@@ -169,6 +179,9 @@ class PipelineConsumer : public runtime::EventConsumer {
     const frontend::TrackedFrame& t = tracker_->track(frame.stamp_ns, frame.points);
     tracking_time_.add_since(start);
     tracked_.push_back(to_stamped_pose(t.stamp_ns, t.T_odom_base));
+    if (live_ != nullptr) {
+      live_->on_pose(t.stamp_ns, t.T_odom_base, t.matched);
+    }
     if (t.keyframe_id >= 0) {
       // The run directory lists keyframes; their points go to the map, not here.
       const frontend::Keyframe& kf = tracker_->local_keyframes().back();
@@ -201,6 +214,7 @@ class PipelineConsumer : public runtime::EventConsumer {
   frontend::Tracker* tracker_;
   MappingStage* mapping_;
   LabelSamples* samples_;
+  LiveOutputs* live_;  // null without DDS
   std::vector<io::StampedPose> tracked_;
   std::vector<frontend::Keyframe> keyframes_;
   std::string tracking_csv_;
@@ -318,7 +332,53 @@ plugin::InstanceOptions instance_options(const std::string& slot, const Pipeline
   return o;
 }
 
+// Logs the topics, then waits for the configured subscribers.
+void announce_and_wait(dds::Publisher& publisher, const DdsRunOptions& o) {
+  dds::Publisher* p = &publisher;
+  spdlog::info("DDS: publishing on domain {}: {}, {}, {}, {}, {}", p->domain_id(),
+               dds::topic_name(p->prefix(), dds::Topic::kPose),
+               dds::topic_name(p->prefix(), dds::Topic::kOdometry),
+               dds::topic_name(p->prefix(), dds::Topic::kTf),
+               dds::topic_name(p->prefix(), dds::Topic::kStatus),
+               dds::topic_name(p->prefix(), dds::Topic::kMap));
+  if (o.wait_for_subscribers > 0) {
+    const int matched = p->wait_for_subscribers(o.wait_for_subscribers, o.wait_timeout_s);
+    if (matched < o.wait_for_subscribers) {
+      spdlog::warn("DDS: {} of {} subscriber(s) after {:.1f} s (output.dds.wait_timeout_s); "
+                   "starting anyway", matched, o.wait_for_subscribers, o.wait_timeout_s);
+    } else {
+      spdlog::info("DDS: {} subscriber(s) matched", matched);
+    }
+  }
+}
+
 }  // namespace
+
+DdsRunOptions dds_run_options(const config::DdsOptions& dds) {
+  DdsRunOptions o;
+  o.publisher.domain.domain_id = dds.domain_id;
+  o.publisher.domain.peers = dds.peers;
+  o.publisher.topic_prefix = dds.topic_prefix;
+  o.publisher.publish_odom_tf = dds.publish_odom_tf;
+  o.publisher.deadline_s = dds.deadline_s;
+  o.publisher.queue_capacity = dds.queue_capacity;
+  o.wait_for_subscribers = dds.wait_for_subscribers;
+  o.wait_timeout_s = dds.wait_timeout_s;
+  o.linger_s = dds.linger_s;
+  std::vector<std::string> problems = dds::peer_problems(dds.peers);
+  try {
+    dds::normalize_prefix(dds.topic_prefix);
+    dds::resolve_domain_id(dds.domain_id);
+  } catch (const std::invalid_argument& e) {
+    problems.emplace_back(e.what());
+  }
+  if (!problems.empty()) {
+    std::string text;
+    for (const std::string& p : problems) text += (text.empty() ? "" : "; ") + p;
+    throw sdk::invalid_argument(text);
+  }
+  return o;
+}
 
 RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOptions& options,
                        const io::RunDirectory& run) {
@@ -413,15 +473,37 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
                          with_rig("backend.loop_detector.matcher"),
                          with_rig("backend.loop_detector"));
   }
+  // Before the mapping stage: its worker thread calls into `live` until it is joined.
+  std::optional<dds::Publisher> publisher;
+  std::optional<LiveOutputs> live;
+  if (options.dds) {
+    if (!fusion_client) {
+      throw sdk::invalid_argument("output.dds.enabled: publishing needs poses: set fusion.plugin");
+    }
+    try {
+      publisher.emplace(options.dds->publisher);
+    } catch (const std::invalid_argument& e) {
+      throw sdk::invalid_argument(e.what());
+    } catch (const std::exception& e) {
+      throw sdk::Error(AVM_ERROR_RUNTIME, e.what());
+    }
+    announce_and_wait(*publisher, *options.dds);
+    live.emplace(&*publisher, &*fusion_client, &*gate, options.backend.submap.voxel_m);
+  }
   std::optional<MappingStage> mapping;
   if (tracker && options.backend.enabled) {
     mapping.emplace(options.backend, options.classes, &*fusion_client,
                     loop_closure ? loop_closure->detector() : nullptr,
                     options.save_mapping_input, /*asynchronous=*/options.real_time);
   }
+  if (live && mapping) {
+    mapping->set_observer([&live](const mapping::Mapper& mapper, int64_t stamp_ns) {
+      live->on_mapping(mapper, stamp_ns);
+    });
+  }
   PipelineConsumer consumer(fusion_client ? &*fusion_client : nullptr, gate ? &*gate : nullptr,
                             perception ? &*perception : nullptr, tracker ? &*tracker : nullptr,
-                            mapping ? &*mapping : nullptr, &samples);
+                            mapping ? &*mapping : nullptr, &samples, live ? &*live : nullptr);
   const runtime::EventSource events = runtime::sdk_event_source(source_client);
 
   runtime::RunSummary executed;
@@ -443,6 +525,7 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
       gate->finish();
     }
   } catch (const std::exception& e) {
+    if (publisher) publisher->close();
     summary["status"] = "failed";
     summary["error"] = e.what();
     summary["images"] = consumer.images();
@@ -483,6 +566,10 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
                          {"T_odom_base of base_link at each image frame (fusion-mode prediction)",
                           "stamp tx ty tz qx qy qz qw"});
   }
+  if (live) {
+    const std::vector<io::StampedPose>& poses = tracker ? consumer.tracked() : consumer.trajectory();
+    live->on_finished(poses.empty() ? 0 : poses.back().stamp_ns);
+  }
   if (!consumer.truth().empty()) {
     run.write_trajectory("truth/trajectory.tum", consumer.truth(),
                          {"T_world_base ground truth from the source; read only by framework/eval",
@@ -522,6 +609,23 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
   }
   if (mapping) {
     execution["mapping"] = mapping->timing();  // per keyframe, and the final optimization
+  }
+  if (publisher) {
+    if (options.dds->linger_s > 0.0) {
+      // The thread goes on writing the status at 1 Hz meanwhile.
+      spdlog::info("DDS: staying on domain {} for {:.1f} s for late subscribers",
+                   publisher->domain_id(), options.dds->linger_s);
+      std::this_thread::sleep_for(std::chrono::duration<double>(options.dds->linger_s));
+    }
+    publisher->close();  // everything pending written
+    // Here, not in summary.json: what a subscriber costs depends on the subscriber.
+    const dds::PublisherCounts c = publisher->counts();
+    execution["dds"] = {{"domain_id", publisher->domain_id()},
+                        {"frames", c.frames},
+                        {"published", c.published},
+                        {"dropped", c.dropped},
+                        {"refused", c.refused},
+                        {"max_enqueue_ms", static_cast<double>(c.max_enqueue_ns) * 1e-6}};
   }
   report.timing = std::move(execution);
   return report;

@@ -37,6 +37,7 @@
 
 #include "framework/config/config.h"
 #include "framework/config/override.h"
+#include "framework/dds/publisher.h"
 #include "framework/io/run_directory.h"
 #include "framework/plugin/plugin_registry.h"
 #include "framework/rig/rig.h"
@@ -46,6 +47,22 @@
 namespace avm::pipeline {
 
 using config::PluginSlot;
+
+// Publishing over DDS (docs/dds.md, live_outputs.h).
+struct DdsRunOptions {
+  dds::PublisherOptions publisher;
+  // Before the first event, wait until this many subscribers match the pose topic (at most
+  // wait_timeout_s, then go on with a warning): a replay whose consumer must see every frame.
+  int wait_for_subscribers = 0;
+  double wait_timeout_s = 10.0;
+  // After the last output, keep the participant this long, so late joiners still get the
+  // final status and map (transient-local).
+  double linger_s = 0.0;
+};
+
+// From the configuration's output.dds; throws sdk::Error (invalid argument) naming the key of
+// a bad topic prefix or peer.
+DdsRunOptions dds_run_options(const config::DdsOptions& dds);
 
 struct PipelineOptions {
   PluginSlot source;
@@ -62,6 +79,7 @@ struct PipelineOptions {
   int class_count = 6;               // the configuration's class table size
   int save_label_images_every = 50;  // every n-th perception frame's labels; 0 = none
   bool save_mapping_input = false;   // mapping_input.avmkf (framework/mapping/keyframe_log.h)
+  std::optional<DdsRunOptions> dds;  // publish over DDS when set
   runtime::InitializationOptions init;
   runtime::ReorderOptions reorder;
   bool real_time = false;       // replay paced to the wall clock instead of as fast as possible

@@ -29,3 +29,12 @@ target_compile_definitions(avm_tracking_drive_test PRIVATE
 add_dependencies(avm_tracking_drive_test avm-slam garage_sim pinhole kannala_brandt mei specular
                  classical imu_wheel wheel imu
                  icp_line icp_point ordinary spq)
+
+# Poses over DDS across processes (docs/dds.md): a run publishes, this test or `avm-slam echo`
+# subscribes.
+avm_add_test(avm_dds_run_test SOURCES dds_run_test.cpp
+             LIBS avm_dds nlohmann_json::nlohmann_json LABELS dds integration TIMEOUT 900)
+target_compile_definitions(avm_dds_run_test PRIVATE
+  AVM_SLAM_EXE="$<TARGET_FILE:avm-slam>"
+  AVM_PLUGIN_OUTPUT_DIR="${AVM_PLUGIN_OUTPUT_DIR}")
+add_dependencies(avm_dds_run_test avm-slam garage_sim specular classical imu_wheel icp_line)
