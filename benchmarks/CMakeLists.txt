@@ -119,3 +119,11 @@ if(TARGET avm_loops_core)
   set_target_properties(avm_loop_benchmark PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)
 endif()
+
+# Pose latency across two processes over DDS, beside ddsperf ping/pong (its header gives the
+# command; docs/dds.md the figures).
+add_executable(avm_dds_latency_benchmark dds_latency_benchmark.cpp)
+avm_set_warnings(avm_dds_latency_benchmark)
+target_link_libraries(avm_dds_latency_benchmark PRIVATE avm_dds)
+set_target_properties(avm_dds_latency_benchmark PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)

@@ -94,7 +94,8 @@ output:
                                 # into the run directory; 0 = none
   save_mapping_input: false     # mapping_input.avmkf, for `avm-slam map --from` to replay
   dds:                     # docs/dds.md
-    enabled: false         # publish pose, odometry, tf, status and map over Cyclone DDS
+    enabled: true          # publish pose, odometry, tf, status and map over Cyclone DDS
+                           # (the code's default, for configs without this key: false)
     domain_id: -1          # -1 = $ROS_DOMAIN_ID when set, else 0
     topic_prefix: avm_slam # rt/avm_slam/pose, .../odom, .../status, .../map; tf on rt/tf
     peers: [127.0.0.1]     # unicast discovery; [] = Cyclone's config ($CYCLONEDDS_URI, multicast)

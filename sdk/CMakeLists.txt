@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: Apache-2.0
 # Copyright 2026 The avm-slam Authors
 # The SDK: header-only C ABI + C++ plugin base classes, installable on its own as the CMake
-# package AvmSlamSdk (find_package(AvmSlamSdk); avm_add_plugin(name SOURCES ...)).
+# package AvmSlamSdk (find_package(AvmSlamSdk); avm_add_plugin(name SOURCES ...)), and the IDL
+# of the DDS messages avm-slam publishes (AvmSlamSdk_IDL_DIR; docs/dds.md).
 configure_file(include/avm/sdk/version.h.in
                ${CMAKE_CURRENT_BINARY_DIR}/include/avm/sdk/version.h @ONLY)
 
@@ -23,9 +24,13 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/avm/sdk/version.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/avm/sdk)
 install(EXPORT AvmSlamSdkTargets NAMESPACE AvmSlamSdk:: DESTINATION ${AVM_SDK_CMAKE_DIR})
 
+set(AVM_SDK_IDL_DIR ${CMAKE_INSTALL_DATADIR}/avm-slam/idl)
+install(DIRECTORY idl/ DESTINATION ${AVM_SDK_IDL_DIR})
+
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/AvmSlamSdkConfig.cmake.in
-  ${CMAKE_CURRENT_BINARY_DIR}/AvmSlamSdkConfig.cmake INSTALL_DESTINATION ${AVM_SDK_CMAKE_DIR})
+  ${CMAKE_CURRENT_BINARY_DIR}/AvmSlamSdkConfig.cmake INSTALL_DESTINATION ${AVM_SDK_CMAKE_DIR}
+  PATH_VARS AVM_SDK_IDL_DIR)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/AvmSlamSdkConfigVersion.cmake
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/AvmSlamSdkConfig.cmake

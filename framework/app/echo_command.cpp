@@ -125,9 +125,14 @@ int run_echo_command(const EchoOptions& options) {
       so.topics.clear();
       for (const std::string& t : options.topics) so.topics.push_back(dds::parse_topic(t));
     }
-    dds::normalize_prefix(options.prefix);
   } catch (const std::invalid_argument& e) {
     std::cerr << "avm-slam echo: " << e.what() << "\n";
+    return kUsage;
+  }
+  try {
+    dds::normalize_prefix(options.prefix);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "avm-slam echo: --prefix " << e.what() << "\n";
     return kUsage;
   }
   std::optional<dds::Subscriber> subscriber;

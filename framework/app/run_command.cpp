@@ -93,9 +93,9 @@ int run(const RunOptions& options) {
     std::cout << "; rig: the source's";
   }
   std::cout << "\n";
-  const std::vector<std::string> not_built = stages_not_built(c);
+  const std::vector<std::string> not_run = stages_not_run(c);
   if (!c.source.enabled()) {
-    std::cout << "avm-slam run: stages not built yet: " << join(not_built) << "\n";
+    std::cout << stages_line(not_run) << "\n";
     return kSuccess;
   }
 
@@ -140,7 +140,7 @@ int run(const RunOptions& options) {
   pipeline_options.real_time = c.runtime.mode == config::RunMode::kRealtime;
   pipeline_options.real_time_rate = c.runtime.realtime_rate;
   pipeline_options.threads = options.threads;
-  pipeline_options.stages_not_built = not_built;
+  pipeline_options.stages_not_run = not_run;
 
   pipeline::RunReport report;
   try {
@@ -195,7 +195,7 @@ int run(const RunOptions& options) {
                  "compare; ground truth is in "
               << (run.path() / "truth").string() << ")\n";
   }
-  std::cout << "avm-slam run: stages not built yet: " << join(not_built) << "\n";
+  std::cout << stages_line(not_run) << "\n";
   return kSuccess;
 }
 

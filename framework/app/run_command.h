@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // Copyright 2026 The avm-slam Authors
 //
-// `avm-slam run`: the main job. It runs the furthest pipeline stage that exists and says in
-// one line which stages are not built yet.
+// `avm-slam run`: the main job. It runs the configured pipeline and says in one line which
+// stages the configuration leaves out (run_stages.h).
 #ifndef AVM_FRAMEWORK_APP_RUN_COMMAND_H_
 #define AVM_FRAMEWORK_APP_RUN_COMMAND_H_
 

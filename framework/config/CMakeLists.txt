@@ -26,6 +26,7 @@ add_library(avm_config STATIC
   config.cpp
   config_loader.cpp
   config_schema.cpp
+  dds_names.cpp
   document.cpp
   document_emitter.cpp
   effective_access.cpp

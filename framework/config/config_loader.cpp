@@ -3,9 +3,11 @@
 #include "framework/config/config_loader.h"
 
 #include <filesystem>
+#include <stdexcept>
 #include <utility>
 
 #include "framework/config/config_schema.h"
+#include "framework/config/dds_names.h"
 #include "framework/config/document_emitter.h"
 #include "framework/config/effective_access.h"
 #include "framework/config/override.h"
@@ -168,6 +170,27 @@ void check_effective(const DocNode& e, std::vector<Problem>* problems) {
       !source_file_exists(file->value->as_string())) {
     problems->push_back(
         Problem{file->location, "rig.file", "no such file: " + file->value->as_string()});
+  }
+  const DocNode* out = e.find("output");
+  const DocNode* dds = out != nullptr ? out->find("dds") : nullptr;
+  const DocNode* prefix = dds != nullptr ? dds->find("topic_prefix") : nullptr;
+  if (prefix != nullptr && prefix->value) {
+    try {
+      normalize_topic_prefix(prefix->value->as_string());
+    } catch (const std::invalid_argument& err) {
+      problems->push_back(Problem{prefix->location, "output.dds.topic_prefix", err.what()});
+    }
+  }
+  const DocNode* peers = dds != nullptr ? dds->find("peers") : nullptr;
+  if (peers != nullptr && peers->value && peers->value->type() == AVM_PARAM_STRING_LIST) {
+    const std::vector<std::string>& list = peers->value->as_string_list();
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string why = dds_peer_problem(list[i]);
+      if (!why.empty()) {
+        const Location where = i < peers->items.size() ? peers->items[i].location : peers->location;
+        problems->push_back(Problem{where, "output.dds.peers[" + std::to_string(i) + "]", why});
+      }
+    }
   }
   const DocNode* classes = e.find("classes");
   for (size_t i = 0; classes != nullptr && i < classes->items.size(); ++i) {

@@ -27,5 +27,5 @@ target_include_directories(avm_dds_types PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 add_library(avm_dds STATIC domain.cpp messages.cpp publisher.cpp subscriber.cpp)
 avm_set_warnings(avm_dds)
 target_include_directories(avm_dds PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(avm_dds PUBLIC avm_dds_types CycloneDDS::ddsc Eigen3::Eigen
+target_link_libraries(avm_dds PUBLIC avm_dds_types avm_config CycloneDDS::ddsc Eigen3::Eigen
                       PRIVATE spdlog::spdlog)

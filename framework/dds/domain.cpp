@@ -2,13 +2,12 @@
 // Copyright 2026 The avm-slam Authors
 #include "framework/dds/domain.h"
 
-#include <arpa/inet.h>
-
-#include <cctype>
 #include <cstdlib>
 #include <map>
 #include <mutex>
 #include <stdexcept>
+
+#include "framework/config/dds_names.h"
 
 namespace avm::dds {
 namespace {
@@ -25,14 +24,6 @@ std::mutex& domains_mutex() {
 std::map<int, DomainEntry>& domains() {
   static std::map<int, DomainEntry> d;
   return d;
-}
-
-bool host_name_like(const std::string& s) {
-  if (s.empty() || s.size() > 253) return false;
-  for (const char c : s) {
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.')) return false;
-  }
-  return true;
 }
 
 }  // namespace
@@ -67,27 +58,16 @@ std::string unicast_config_xml(const std::vector<std::string>& peers) {
   return xml;
 }
 
-std::vector<std::string> peer_problems(const std::vector<std::string>& peers) {
-  std::vector<std::string> problems;
-  for (size_t i = 0; i < peers.size(); ++i) {
-    unsigned char buf[16];
-    const std::string& p = peers[i];
-    if (inet_pton(AF_INET, p.c_str(), buf) == 1 || inet_pton(AF_INET6, p.c_str(), buf) == 1 ||
-        host_name_like(p)) {
-      continue;
-    }
-    problems.push_back("output.dds.peers[" + std::to_string(i) + "]: '" + p +
-                       "' is not an IP address or host name");
-  }
-  return problems;
-}
-
 std::string retcode_text(dds_return_t rc) {
   return std::string(dds_strretcode(rc)) + " (" + std::to_string(rc) + ")";
 }
 
 Participant::Participant(const DomainOptions& options)
     : domain_id_(resolve_domain_id(options.domain_id)) {
+  for (const std::string& peer : options.peers) {
+    const std::string why = config::dds_peer_problem(peer);
+    if (!why.empty()) throw std::invalid_argument("DDS peer " + why);
+  }
   if (domain_id_ > kMaxDomainId) {
     throw std::invalid_argument("DDS domain id " + std::to_string(domain_id_) +
                                 " is outside [0, " + std::to_string(kMaxDomainId) + "]");

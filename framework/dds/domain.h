@@ -40,12 +40,10 @@ int resolve_domain_id(int configured);
 // The Cyclone configuration (XML) for unicast discovery to `peers`.
 std::string unicast_config_xml(const std::vector<std::string>& peers);
 
-// "output.dds.peers[1]: '...' is not an IPv4/IPv6 address or host name"-style problems.
-std::vector<std::string> peer_problems(const std::vector<std::string>& peers);
-
 class Participant {
  public:
-  // Throws std::runtime_error naming the domain and Cyclone's reason when it cannot be made.
+  // Throws std::invalid_argument for a bad domain id or peer (config::dds_peer_problem), and
+  // std::runtime_error naming the domain and Cyclone's reason when it cannot be made.
   explicit Participant(const DomainOptions& options);
   ~Participant();
   Participant(const Participant&) = delete;

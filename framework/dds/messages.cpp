@@ -2,11 +2,11 @@
 // Copyright 2026 The avm-slam Authors
 #include "framework/dds/messages.h"
 
-#include <cctype>
 #include <cmath>
 #include <stdexcept>
 
 #include "avm_slam_msgs.h"
+#include "framework/config/dds_names.h"
 #include "geometry_msgs.h"
 #include "nav_msgs.h"
 #include "sensor_msgs.h"
@@ -39,33 +39,7 @@ Topic parse_topic(const std::string& name) {
 }
 
 std::string normalize_prefix(const std::string& prefix) {
-  if (prefix.empty()) {
-    return prefix;
-  }
-  std::string p = prefix;
-  while (!p.empty() && p.back() == '/') p.pop_back();
-  while (!p.empty() && p.front() == '/') p.erase(p.begin());
-  const auto bad = [&](const std::string& why) {
-    return std::invalid_argument("output.dds.topic_prefix '" + prefix +
-                                 "' is not a ROS 2 name: " + why);
-  };
-  if (p.empty()) throw bad("no name between the slashes");
-  size_t start = 0;
-  while (start <= p.size()) {
-    const size_t end = std::min(p.find('/', start), p.size());
-    const std::string token = p.substr(start, end - start);
-    if (token.empty()) throw bad("empty token (\"//\")");
-    if (std::isdigit(static_cast<unsigned char>(token.front()))) {
-      throw bad("token '" + token + "' starts with a digit");
-    }
-    for (const char c : token) {
-      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) {
-        throw bad(std::string("character '") + c + "' (letters, digits, '_' and '/' only)");
-      }
-    }
-    start = end + 1;
-  }
-  return p + "/";
+  return config::normalize_topic_prefix(prefix);
 }
 
 std::string topic_name(const std::string& prefix, Topic topic) {

@@ -43,9 +43,8 @@ Topic parse_topic(const std::string& name);
 // The DDS topic: "rt/tf" for kTf (tf2 listens there exactly), else "rt/" + prefix + name.
 // `prefix` is normalized by normalize_prefix().
 std::string topic_name(const std::string& prefix, Topic topic);
-// "avm_slam" → "avm_slam/", "" stays "". Throws std::invalid_argument (naming
-// output.dds.topic_prefix) for a prefix that is not a ROS 2 name: letters, digits, '_' and
-// '/' separators, no empty or digit-leading token.
+// config::normalize_topic_prefix(): "avm_slam" → "avm_slam/"; throws std::invalid_argument
+// for a prefix that is not a ROS 2 name.
 std::string normalize_prefix(const std::string& prefix);
 const dds_topic_descriptor_t* topic_descriptor(Topic topic);
 bool topic_transient_local(Topic topic);  // status and map

@@ -365,18 +365,6 @@ DdsRunOptions dds_run_options(const config::DdsOptions& dds) {
   o.wait_for_subscribers = dds.wait_for_subscribers;
   o.wait_timeout_s = dds.wait_timeout_s;
   o.linger_s = dds.linger_s;
-  std::vector<std::string> problems = dds::peer_problems(dds.peers);
-  try {
-    dds::normalize_prefix(dds.topic_prefix);
-    dds::resolve_domain_id(dds.domain_id);
-  } catch (const std::invalid_argument& e) {
-    problems.emplace_back(e.what());
-  }
-  if (!problems.empty()) {
-    std::string text;
-    for (const std::string& p : problems) text += (text.empty() ? "" : "; ") + p;
-    throw sdk::invalid_argument(text);
-  }
   return o;
 }
 
@@ -384,7 +372,7 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
                        const io::RunDirectory& run) {
   const auto wall_start = std::chrono::steady_clock::now();
   json summary;
-  summary["stages_not_built"] = options.stages_not_built;
+  summary["stages_not_run"] = options.stages_not_run;
   summary["fusion_mode"] = options.fusion.plugin;
   summary["source"] = options.source.plugin;
   RunReport report;

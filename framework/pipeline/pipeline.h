@@ -4,8 +4,7 @@
 // The pipeline of one run (DESIGN.md §1), as far as it is built: the source plugin's events go
 // through the runtime (reorder window, per-sensor queues, offline or real-time executor) to the
 // initialization gate and the fusion mode; once initialized, every camera frame gets the fusion
-// mode's predicted T_odom_base. The front-end perception, matching and the back-end join here
-// as their stages land; until then the run records which stages are not built.
+// mode's predicted T_odom_base. The stages a configuration leaves out are recorded.
 //
 // With a segmenter configured, every image frame also runs the perception chain (stitcher,
 // flare remover, segmenter, semantic extraction; frontend/perception.h) on the source's camera
@@ -60,8 +59,7 @@ struct DdsRunOptions {
   double linger_s = 0.0;
 };
 
-// From the configuration's output.dds; throws sdk::Error (invalid argument) naming the key of
-// a bad topic prefix or peer.
+// From the configuration's output.dds (whose names the configuration loader checked).
 DdsRunOptions dds_run_options(const config::DdsOptions& dds);
 
 struct PipelineOptions {
@@ -85,9 +83,9 @@ struct PipelineOptions {
   bool real_time = false;       // replay paced to the wall clock instead of as fast as possible
   double real_time_rate = 1.0;  // data seconds per wall second, in real-time mode
   int threads = 1;              // the thread budget given to each plugin instance; ≥ 1
-  // Stages of DESIGN.md §1 that have no implementation yet, for the summary and the one-line
-  // report, in pipeline order.
-  std::vector<std::string> stages_not_built;
+  // Stages of DESIGN.md §1 the configuration leaves out, with why, for the summary, in
+  // pipeline order (app/run_stages.h).
+  std::vector<std::string> stages_not_run;
 };
 
 // What the run did; the same facts summary.json holds.

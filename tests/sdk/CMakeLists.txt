@@ -7,3 +7,8 @@ add_test(NAME sdk_out_of_tree_plugin
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_test.sh ${CMAKE_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR} $<TARGET_FILE:avm_conformance_test>)
 set_tests_properties(sdk_out_of_tree_plugin PROPERTIES TIMEOUT 300 LABELS integration)
+# Out of tree: the DDS subscriber examples against the installed SDK, receiving a run's poses.
+add_test(NAME sdk_out_of_tree_subscribers
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_subscribers_test.sh
+                 ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} 215)
+set_tests_properties(sdk_out_of_tree_subscribers PROPERTIES TIMEOUT 600 LABELS "integration;dds")

@@ -43,13 +43,13 @@ TEST(Main, UsageErrorsExitWithTwo) {
   EXPECT_EQ(run_avm_slam("plugins --plugin-dir").exit_code, 2);  // missing value
 }
 
-TEST(Main, RunSaysWhichStagesAreNotBuilt) {
+TEST(Main, RunEndsWithTheStagesItLeftOut) {
   // The built-in demo, cut to its first second of data.
   const CommandResult r = run_avm_slam(
       "run --run-dir " + ::testing::TempDir() + "main_test_run" +
       " --set source.params.max_duration_s=1 --set source.params.difficulty_report=false");
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(r.out, HasSubstr("stages not built yet: "));
+  EXPECT_THAT(r.out, HasSubstr("avm-slam run: every pipeline stage ran"));
 }
 
 }  // namespace

@@ -69,7 +69,7 @@ TEST(RunCommand, WritesTheRunDirectory) {
   EXPECT_EQ(summary["initialization"]["required"], "imu, wheels");
   EXPECT_THAT(r.out, HasSubstr("frames: 51 images, 51 poses (initialized at t=1.000000000 s)"));
   EXPECT_THAT(r.out, HasSubstr("accuracy: ATE (SE(2)-aligned) RMSE "));
-  EXPECT_THAT(r.out, HasSubstr("avm-slam run: stages not built yet: stitching"));
+  EXPECT_THAT(r.out, HasSubstr("avm-slam run: stages not run: stitching"));
 }
 
 // DESIGN.md §5: identical output files for the same input and config, whatever the thread

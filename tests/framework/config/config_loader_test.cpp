@@ -87,6 +87,28 @@ TEST(ConfigLoader, WrongValuesSayWhereAndWhatWasExpected) {
                   f + ":13:5: classes.zebra.id: missing; expected integer in [0, 254]"));
 }
 
+TEST(ConfigLoader, DdsNamesAreCheckedWhereTheyAreWritten) {
+  try {
+    load_config_text("config_version: 1\noutput:\n  dds:\n    topic_prefix: car/9lives\n"
+                     "    peers: [127.0.0.1, \"ecu 2\"]\n",
+                     "x.yaml", {}, nullptr);
+    ADD_FAILURE() << "no ConfigError";
+  } catch (const ConfigError& e) {
+    std::vector<std::string> messages;
+    for (const Problem& p : e.problems()) messages.push_back(p.to_string());
+    EXPECT_THAT(messages,
+                ElementsAre("x.yaml:4:19: output.dds.topic_prefix: 'car/9lives' is not a ROS 2 "
+                            "name: token '9lives' starts with a digit",
+                            HasSubstr("output.dds.peers[1]: 'ecu 2' is not an IP address or host "
+                                      "name")));
+  }
+  const LoadedConfig ok = load_config_text(
+      "config_version: 1\noutput:\n  dds: {topic_prefix: /car1/avm/, peers: []}\n", "x.yaml", {},
+      nullptr);
+  EXPECT_EQ(ok.config.output.dds.topic_prefix, "/car1/avm/");
+  EXPECT_TRUE(ok.config.output.dds.peers.empty());
+}
+
 TEST(ConfigLoader, StructureProblemsAreReported) {
   const std::string f = fixture("structure.yaml");
   EXPECT_THAT(
@@ -319,8 +341,8 @@ TEST(ConfigLoader, BuiltInDefaultLoadsAndValidates) {
   }
   EXPECT_NE(rig.find("sim_garage.yaml"), std::string::npos);
   EXPECT_EQ(read_source_file(rig), read_source_file("<built-in>/configs/rigs/sim_garage.yaml"));
-  // Apart from its source, fusion mode, front-end chain and loop detector, the file states
-  // exactly the code's defaults.
+  // Apart from its source, fusion mode, front-end chain, loop detector and DDS output (the demo
+  // runs every stage), the file states exactly the code's defaults.
   EXPECT_EQ(c.config.fusion.plugin, "imu_wheel");
   EXPECT_EQ(c.config.frontend.matcher.plugin, "icp_line");
   EXPECT_EQ(c.config.frontend.stitcher.plugin, "lut_stitcher");
@@ -336,6 +358,8 @@ TEST(ConfigLoader, BuiltInDefaultLoadsAndValidates) {
   expected.frontend.segmenter = c.config.frontend.segmenter;
   expected.backend.loop_detector = c.config.backend.loop_detector;
   expected.output.run_dir = (std::filesystem::current_path() / "runs/latest").string();
+  EXPECT_TRUE(c.config.output.dds.enabled);
+  expected.output.dds.enabled = true;
   EXPECT_TRUE(c.config == expected);
 }
 

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 
+#include "framework/config/dds_names.h"
 #include "framework/dds/domain.h"
 
 namespace avm::dds {
@@ -30,7 +31,7 @@ TEST(DdsTopics, NamesFollowRos2) {
       normalize_prefix(bad);
       ADD_FAILURE() << bad;
     } catch (const std::invalid_argument& e) {
-      EXPECT_THAT(e.what(), HasSubstr("output.dds.topic_prefix"));
+      EXPECT_THAT(e.what(), HasSubstr("is not a ROS 2 name"));
     }
   }
 }
@@ -115,8 +116,13 @@ TEST(DdsDomain, DomainIdFromRosDomainIdWhenUnset) {
   }
   ::unsetenv("ROS_DOMAIN_ID");
   EXPECT_EQ(resolve_domain_id(-1), 0);
-  EXPECT_TRUE(peer_problems({"127.0.0.1", "::1", "ecu-2.local"}).empty());
-  EXPECT_THAT(peer_problems({"127.0.0.1", "not a host"}).at(0), HasSubstr("output.dds.peers[1]"));
+  for (const char* peer : {"127.0.0.1", "::1", "ecu-2.local"}) {
+    EXPECT_EQ(config::dds_peer_problem(peer), "") << peer;
+  }
+  EXPECT_THAT(config::dds_peer_problem("not a host"), HasSubstr("is not an IP address"));
+  DomainOptions bad;
+  bad.peers = {"127.0.0.1", "not a host"};
+  EXPECT_THROW(Participant{bad}, std::invalid_argument);
 }
 
 }  // namespace

@@ -34,7 +34,7 @@ PipelineOptions options(const std::string& mode, sdk::ParamSet source_params = {
   o.source.params = std::move(source_params);
   o.fusion.plugin = "test_fusion_mode";
   o.fusion.params.set("mode", sdk::ParamValue::Enum(mode));
-  o.stages_not_built = {"stitching"};
+  o.stages_not_run = {"stitching (no plugin configured)"};
   return o;
 }
 
