@@ -119,6 +119,9 @@ int send(const Options& o, const char* self) {
 }
 
 // ddsperf ping/pong with avm-slam's unicast discovery, at the same rate and payload size.
+// ddsperf reports once a second (count, mean, percentiles, max of that second's round trips):
+// over the whole run this prints the weighted mean, the median of the per-second medians and
+// the largest maximum.
 void ddsperf(const Options& o) {
   const std::string uri = avm::dds::unicast_config_xml({"127.0.0.1"});
   ::setenv("CYCLONEDDS_URI", uri.c_str(), 1);
@@ -127,14 +130,43 @@ void ddsperf(const Options& o) {
                            " pong >/dev/null 2>&1 &";
   // PoseStamped with frame "map": 4 + 4 + 4 + 4 bytes of header, 56 of pose = 72 bytes.
   const std::string ping = "ddsperf -i " + domain + " -D " + std::to_string(o.ddsperf_seconds) +
-                           " ping " + std::to_string(static_cast<int>(o.rate_hz)) +
-                           "Hz size 72 2>&1 | tail -n 3";
-  std::printf("ddsperf ping/pong (round trips) at %d Hz, 72-byte payload, %d s:\n",
-              static_cast<int>(o.rate_hz), o.ddsperf_seconds);
+                           " ping " + std::to_string(static_cast<int>(o.rate_hz)) + "Hz size 72";
+  std::printf("ddsperf ping/pong (round trips) at %d Hz, 72-byte payload, %d s: %s\n",
+              static_cast<int>(o.rate_hz), o.ddsperf_seconds, ping.c_str());
   std::fflush(stdout);
-  if (std::system(pong.c_str()) != 0 || std::system(ping.c_str()) != 0) {
-    std::printf("ddsperf failed (is cyclonedds-tools installed?)\n");
+  if (std::system(pong.c_str()) != 0) {
+    std::printf("ddsperf pong failed to start (is cyclonedds-tools installed?)\n");
+    return;
   }
+  FILE* out = ::popen((ping + " 2>&1").c_str(), "r");
+  if (out == nullptr) return;
+  std::vector<double> medians;
+  double weighted_mean = 0.0, max_us = 0.0;
+  long count = 0;
+  char line[512];
+  while (std::fgets(line, sizeof(line), out) != nullptr) {
+    double mean = 0, min = 0, p50 = 0, p90 = 0, p99 = 0, max = 0;
+    long cnt = 0;
+    const char* stats = std::strstr(line, " mean ");
+    if (stats != nullptr &&
+        std::sscanf(stats, " mean %lfus min %lfus 50%% %lfus 90%% %lfus 99%% %lfus max %lfus cnt %ld",
+                    &mean, &min, &p50, &p90, &p99, &max, &cnt) == 7) {
+      medians.push_back(p50);
+      weighted_mean += mean * static_cast<double>(cnt);
+      count += cnt;
+      max_us = std::max(max_us, max);
+    }
+  }
+  ::pclose(out);
+  if (count == 0) {
+    std::printf("ddsperf: no round trips reported\n");
+    return;
+  }
+  std::sort(medians.begin(), medians.end());
+  std::printf("ddsperf: %ld round trips: mean %.1f us, median of the per-second medians %.1f us, "
+              "max %.1f us\n",
+              count, weighted_mean / static_cast<double>(count), medians[medians.size() / 2],
+              max_us);
 }
 
 }  // namespace

@@ -8,8 +8,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -20,6 +18,7 @@
 #include <vector>
 
 #include "command_runner.h"
+#include "tests/support/child_process.h"
 #include "framework/dds/subscriber.h"
 
 namespace avm::testing {
@@ -39,37 +38,10 @@ std::string run_args(const std::string& dir, int domain, const std::string& sets
          std::to_string(domain) + " " + sets;
 }
 
-// A child process running `avm-slam <args>` with its output in files.
-struct Child {
-  pid_t pid = -1;
-  std::string out;
-
-  static Child start(const std::string& args, const std::string& out_path) {
-    Child c;
-    c.out = out_path;
-    const std::string command =
-        "exec " + std::string(AVM_SLAM_EXE) + " " + args + " </dev/null >" + out_path + " 2>&1";
-    c.pid = ::fork();
-    if (c.pid == 0) {
-      ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-    return c;
-  }
-  // The exit code, or -1 when it did not end within `timeout_s` (it is then killed).
-  int wait(double timeout_s) {
-    const auto end = Clock::now() + std::chrono::duration<double>(timeout_s);
-    int status = 0;
-    while (Clock::now() < end) {
-      const pid_t r = ::waitpid(pid, &status, WNOHANG);
-      if (r == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    ::kill(pid, SIGKILL);
-    ::waitpid(pid, &status, 0);
-    return -1;
-  }
-};
+// `avm-slam <args>` as a child process, its output into `log`.
+std::string avm_slam(const std::string& args, const std::string& log) {
+  return std::string(AVM_SLAM_EXE) + " " + args + " >" + log + " 2>&1";
+}
 
 dds::SubscriberOptions subscriber_options(int domain) {
   dds::SubscriberOptions o;
@@ -77,30 +49,13 @@ dds::SubscriberOptions subscriber_options(int domain) {
   return o;
 }
 
-// The stamps of a TUM file, exactly: "s.nnnnnnnnn" read as integer nanoseconds.
-std::vector<int64_t> tum_stamps(const std::string& path) {
-  std::vector<int64_t> stamps;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    const std::string stamp = line.substr(0, line.find(' '));
-    const size_t dot = stamp.find('.');
-    EXPECT_NE(dot, std::string::npos) << line;
-    const std::string frac = stamp.substr(dot + 1);
-    EXPECT_EQ(frac.size(), 9u) << line;
-    stamps.push_back(std::stoll(stamp.substr(0, dot)) * 1000000000 + std::stoll(frac));
-  }
-  return stamps;
-}
-
 TEST(DdsRun, ASubscriberInAnotherProcessGetsEveryPoseInOrder) {
   const int domain = 211;
   const std::string dir = ::testing::TempDir() + "dds_every_pose";
   dds::Subscriber subscriber(subscriber_options(domain));
   // The run waits for this subscriber before its first frame, so it misses nothing.
-  Child run = Child::start(run_args(dir, domain, "--set output.dds.wait_for_subscribers=1"),
-                           dir + ".log");
+  Child run(avm_slam(run_args(dir, domain, "--set output.dds.wait_for_subscribers=1"),
+                     dir + ".log"));
   std::vector<dds::Received> poses, odoms, tfs;
   std::optional<dds::StatusSample> finished;
   const auto end = Clock::now() + std::chrono::seconds(300);
@@ -114,7 +69,7 @@ TEST(DdsRun, ASubscriberInAnotherProcessGetsEveryPoseInOrder) {
       }
     }
   }
-  ASSERT_EQ(run.wait(300), 0) << slurp(run.out);
+  ASSERT_EQ(run.wait(300), 0) << slurp(dir + ".log");
   ASSERT_TRUE(finished.has_value());
   const std::vector<int64_t> expected = tum_stamps(dir + "/trajectory.tum");
   ASSERT_GT(expected.size(), 50u);
@@ -169,13 +124,13 @@ TEST(DdsRun, ALateJoinerGetsTheFinalStatusAndMapAtOnce) {
   const int domain = 212;
   const std::string dir = ::testing::TempDir() + "dds_late_joiner";
   fs::remove_all(dir);
-  Child run = Child::start(run_args(dir, domain, "--set output.dds.linger_s=20"), dir + ".log");
+  Child run(avm_slam(run_args(dir, domain, "--set output.dds.linger_s=20"), dir + ".log"));
   // summary.json is written after the last frame: from then on the run only lingers.
   const auto end = Clock::now() + std::chrono::seconds(300);
   while (Clock::now() < end && !fs::exists(dir + "/summary.json")) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  ASSERT_TRUE(fs::exists(dir + "/summary.json")) << slurp(run.out);
+  ASSERT_TRUE(fs::exists(dir + "/summary.json")) << slurp(dir + ".log");
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the last writes
   const auto joined = Clock::now();
   dds::Subscriber late(subscriber_options(domain));
@@ -187,7 +142,7 @@ TEST(DdsRun, ALateJoinerGetsTheFinalStatusAndMapAtOnce) {
     }
   }
   const double waited = std::chrono::duration<double>(Clock::now() - joined).count();
-  ::kill(run.pid, SIGTERM);  // no need to linger the whole time
+  run.signal(SIGTERM);  // no need to linger the whole time
   run.wait(30);
   ASSERT_TRUE(status.has_value());
   ASSERT_TRUE(map.has_value());
@@ -209,15 +164,15 @@ TEST(DdsRun, AStoppedSubscriberCostsThePipelineNothing) {
   const CommandResult a = run_avm_slam(run_args(quiet, 213, longer));
   ASSERT_EQ(a.exit_code, 0) << a.err;
 
-  Child echo = Child::start("echo --domain 214 --quiet --rate-period 1", stopped + ".echo");
-  Child run = Child::start(run_args(stopped, 214, longer + "--set output.dds.wait_for_subscribers=1"),
-                           stopped + ".log");
+  Child echo(avm_slam("echo --domain 214 --quiet --rate-period 1", stopped + ".echo"));
+  Child run(avm_slam(run_args(stopped, 214, longer + "--set output.dds.wait_for_subscribers=1"),
+                     stopped + ".log"));
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // matched, frames flowing
-  ::kill(echo.pid, SIGSTOP);
+  echo.signal(SIGSTOP);
   std::this_thread::sleep_for(std::chrono::seconds(5));
-  ::kill(echo.pid, SIGCONT);
-  ASSERT_EQ(run.wait(300), 0) << slurp(run.out);
-  ::kill(echo.pid, SIGINT);
+  echo.signal(SIGCONT);
+  ASSERT_EQ(run.wait(300), 0) << slurp(stopped + ".log");
+  echo.signal(SIGINT);
   echo.wait(30);
 
   // The same outputs, byte for byte, as if nobody had subscribed.
@@ -225,11 +180,13 @@ TEST(DdsRun, AStoppedSubscriberCostsThePipelineNothing) {
                            "trajectory_map.tum", "summary.json"}) {
     EXPECT_EQ(slurp(quiet + "/" + file), slurp(stopped + "/" + file)) << file;
   }
-  // The pipeline thread only ever queued: its longest enqueue is far below one blocked
-  // reliable write (100 ms max blocking time, domain.h).
+  // The pipeline thread only ever queued: its longest enqueue stays below half of one blocked
+  // reliable write (100 ms max blocking time, domain.h). Measured 0.018 ms when this test
+  // landed; the bound leaves room for the OS preempting the thread on a loaded 2-core host
+  // (31 ms seen in the latency benchmark during a build), never for a wait on a write.
   const nlohmann::json timing = nlohmann::json::parse(slurp(stopped + "/timing.json"));
   const nlohmann::json& d = timing["dds"];
-  EXPECT_LT(d["max_enqueue_ms"].get<double>(), 10.0);
+  EXPECT_LT(d["max_enqueue_ms"].get<double>(), 50.0);
   EXPECT_EQ(d["frames"].get<int64_t>(),
             nlohmann::json::parse(slurp(stopped + "/summary.json"))["poses"].get<int64_t>());
   // Whatever did not reach the stopped subscriber is counted as dropped: it received every
