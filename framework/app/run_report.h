@@ -16,8 +16,10 @@ namespace avm::app {
 // from summary.json's "mapping".
 std::string mapping_line(const nlohmann::json& mapping, const std::filesystem::path& run_dir);
 
-// "accuracy (map): ..." (trajectory_map.tum against truth/) and, with a loop detector,
-// "loops: ..." (framework/eval/run_loops.h); nothing without ground truth. Throws what the
+// "accuracy (map): ..." (trajectory_map.tum against truth/), with a loop detector "loops: ..."
+// (framework/eval/run_loops.h), and with truth/surveyed_points.csv the paper's Table II
+// "accuracy (surveyed points, Table II): ..." (framework/eval/map_accuracy.h, the BEV
+// footprint from the run's rig.yaml); nothing without ground truth. Throws what the
 // evaluations throw.
 void print_map_accuracy(const std::filesystem::path& run_dir, bool loop_detector,
                         std::ostream& out);

@@ -13,6 +13,7 @@ add_library(avm_eval STATIC
   drift.cpp
   error_statistics.cpp
   loop_truth.cpp
+  map_accuracy.cpp
   relative_pose_error.cpp
   run_accuracy.cpp
   run_loops.cpp

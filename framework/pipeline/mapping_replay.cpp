@@ -23,7 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // Copies `relative` from the input run into the replay's run directory.
-void copy_into(const fs::path& input, const io::RunDirectory& run, const char* relative) {
+void copy_into(const fs::path& input, const io::RunDirectory& run, const fs::path& relative) {
   const fs::path target = run.path() / relative;
   std::error_code ec;
   fs::create_directories(target.parent_path(), ec);
@@ -80,9 +80,14 @@ ReplayReport replay_mapping(const plugin::PluginRegistry& registry, const Replay
   }
   stage.finish(tracked, run);
 
+  // What the evaluations of the replay read beside its own outputs: the tracked poses, the
+  // rig (the BEV footprint) and the ground truth.
   copy_into(input, run, "trajectory.tum");
-  if (fs::is_regular_file(input / "truth/trajectory.tum")) {
-    copy_into(input, run, "truth/trajectory.tum");
+  if (fs::is_regular_file(input / "rig.yaml")) copy_into(input, run, "rig.yaml");
+  if (fs::is_directory(input / "truth")) {
+    for (const fs::directory_entry& e : fs::recursive_directory_iterator(input / "truth")) {
+      if (e.is_regular_file()) copy_into(input, run, fs::relative(e.path(), input));
+    }
   }
   ReplayReport report;
   report.keyframes = static_cast<int64_t>(keyframes.size());

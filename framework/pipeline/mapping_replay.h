@@ -9,9 +9,10 @@
 // back-end settings (the front-end and tracking are those of the recording).
 //
 // Reads from `input`: mapping_input.avmkf, trajectory.tum (the tracked poses, corrected into
-// trajectory_map.tum), rig.yaml (for the plugins, when present), truth/trajectory.tum (copied,
-// for the accuracy). Writes into `run` what the run's back-end writes (mapping_stage.h), a copy
-// of trajectory.tum and truth/, and summary.json with "mapping" and "replay_of".
+// trajectory_map.tum), rig.yaml (for the plugins, when present), truth/ (for the accuracy).
+// Writes into `run` what the run's back-end writes (mapping_stage.h), copies of
+// trajectory.tum, rig.yaml and every file under truth/, and summary.json with "mapping" and
+// "replay_of".
 #ifndef AVM_FRAMEWORK_PIPELINE_MAPPING_REPLAY_H_
 #define AVM_FRAMEWORK_PIPELINE_MAPPING_REPLAY_H_
 
