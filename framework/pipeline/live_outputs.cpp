@@ -60,8 +60,10 @@ void LiveOutputs::on_pose(int64_t stamp_ns, const Eigen::Isometry3d& T_odom_base
   try {
     s.twist = twist(stamp_ns, &s.twist_covariance);
   } catch (const sdk::Error& e) {
-    if (e.status() != AVM_ERROR_UNSUPPORTED) throw;
-    preintegration_supported_ = false;  // this mode cannot: the twist stays unobserved
+    // A mode that cannot pre-integrate, or not this interval: the twist stays unobserved. A
+    // live output never fails the run.
+    if (e.status() == AVM_ERROR_UNSUPPORTED) preintegration_supported_ = false;
+    s.twist = dds::Vector6d::Zero();
     s.twist_covariance = all_unobserved();
   }
   {

@@ -8,7 +8,8 @@
 //     fusion mode's covariance at that stamp, T_map_odom from the newest optimization, and
 //     the twist in base_link — the fusion mode's pre-integrated motion since the previous
 //     frame over the interval, with its covariance over the interval squared (parts the mode
-//     does not observe, and modes that cannot pre-integrate, get kUnobservedVariance);
+//     does not observe, modes that cannot pre-integrate and intervals a mode refuses get
+//     kUnobservedVariance: a live output never fails the run);
 //   - the status after every frame (the publisher writes it on change and at 1 Hz);
 //   - the global map after each optimization, built on the mapping thread from the frozen
 //     submaps in `map`, de-duplicated by a per-class voxel filter (the submaps overlap).
