@@ -58,6 +58,15 @@ std::string unicast_config_xml(const std::vector<std::string>& peers) {
   return xml;
 }
 
+dds_entity_t create_topic(dds_entity_t participant, const dds_topic_descriptor_t* type,
+                          const std::string& name, const dds_qos_t* qos) {
+  const dds_entity_t t = dds_create_topic(participant, type, name.c_str(), qos, nullptr);
+  if (t < 0) {
+    throw std::runtime_error("DDS: cannot create topic '" + name + "': " + retcode_text(t));
+  }
+  return t;
+}
+
 std::string retcode_text(dds_return_t rc) {
   return std::string(dds_strretcode(rc)) + " (" + std::to_string(rc) + ")";
 }

@@ -76,6 +76,11 @@ struct QosDeleter {
 using QosPtr = std::unique_ptr<dds_qos_t, QosDeleter>;
 QosPtr make_qos(const TopicQos& q);
 
+// A topic of `type` named `name` on `participant`; throws std::runtime_error naming the topic
+// and Cyclone's reason when it cannot be made.
+dds_entity_t create_topic(dds_entity_t participant, const dds_topic_descriptor_t* type,
+                          const std::string& name, const dds_qos_t* qos);
+
 // Cyclone's text for a negative return code, with the code.
 std::string retcode_text(dds_return_t rc);
 

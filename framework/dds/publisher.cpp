@@ -56,11 +56,7 @@ void set_transform(geometry_msgs_msg_dds__TransformStamped_* t, int64_t stamp, c
 dds_entity_t create_writer(dds_entity_t participant, Topic topic, const std::string& name,
                            const TopicQos& q) {
   const QosPtr qos = make_qos(q);
-  const dds_entity_t t =
-      dds_create_topic(participant, topic_descriptor(topic), name.c_str(), qos.get(), nullptr);
-  if (t < 0) {
-    throw std::runtime_error("DDS: cannot create topic '" + name + "': " + retcode_text(t));
-  }
+  const dds_entity_t t = create_topic(participant, topic_descriptor(topic), name, qos.get());
   const dds_entity_t w = dds_create_writer(participant, t, qos.get(), nullptr);
   if (w < 0) {
     throw std::runtime_error("DDS: cannot create the writer of '" + name +

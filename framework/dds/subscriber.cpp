@@ -123,11 +123,8 @@ Subscriber::Subscriber(const SubscriberOptions& options)
     q.depth = q.transient_local ? 1 : options.depth;
     const QosPtr qos = make_qos(q);
     const std::string name = topic_name(prefix, topic);
-    const dds_entity_t t = dds_create_topic(participant_.handle(), topic_descriptor(topic),
-                                            name.c_str(), qos.get(), nullptr);
-    if (t < 0) {
-      throw std::runtime_error("DDS: cannot create topic '" + name + "': " + retcode_text(t));
-    }
+    const dds_entity_t t =
+        create_topic(participant_.handle(), topic_descriptor(topic), name, qos.get());
     const dds_entity_t reader = dds_create_reader(participant_.handle(), t, qos.get(), nullptr);
     if (reader < 0) {
       throw std::runtime_error("DDS: cannot create the reader of '" + name +

@@ -359,15 +359,12 @@ MapAccuracy evaluate_run_map_accuracy(const fs::path& run_dir, const BevBox& bev
     keyframes.push_back(k);
   }
   std::vector<io::MapPoint> in_map;
-  for (const io::MapSubmap& s : map.submaps) {
-    for (const io::MapPoint& p : s.points) {
-      const Vector2d q = apply(s.T_map_submap, Vector2d(p.x, p.y));
-      io::MapPoint m = p;
-      m.x = static_cast<float>(q.x());
-      m.y = static_cast<float>(q.y());
-      in_map.push_back(m);
-    }
-  }
+  io::for_each_point_in_map(map, [&](double x, double y, const io::MapPoint& p) {
+    io::MapPoint m = p;
+    m.x = static_cast<float>(x);
+    m.y = static_cast<float>(y);
+    in_map.push_back(m);
+  });
   return evaluate_map_accuracy(read_surveyed_points(run_dir / "truth" / "surveyed_points.csv"),
                                keyframes, in_map, bev, options);
 }

@@ -11,8 +11,12 @@
 namespace avm::frontend {
 namespace {
 
-Eigen::Isometry3d predicted(const sdk::FusionMode& fusion, int64_t stamp_ns) {
-  return planar_part(rig::from_avm_pose(fusion.predict(stamp_ns).pose));
+// The fusion mode's planar T_odom_base at `stamp_ns`, and its covariance into *covariance.
+Eigen::Isometry3d predicted(const sdk::FusionMode& fusion, int64_t stamp_ns,
+                            avm_covariance* covariance) {
+  const avm_stamped_pose p = fusion.predict(stamp_ns);
+  *covariance = p.covariance;
+  return planar_part(rig::from_avm_pose(p.pose));
 }
 
 }  // namespace
@@ -99,7 +103,7 @@ const TrackedFrame& Tracker::track(int64_t stamp_ns, const avm_point_cloud_view&
   }
   TrackedFrame frame;
   frame.stamp_ns = stamp_ns;
-  const Eigen::Isometry3d prediction = predicted(*fusion_, stamp_ns);
+  const Eigen::Isometry3d prediction = predicted(*fusion_, stamp_ns, &frame.covariance);
   frame.guess = last_prediction_ ? Eigen::Isometry3d(last_.T_odom_base *
                                                      (last_prediction_->inverse() * prediction))
                                  : prediction;
@@ -127,7 +131,7 @@ const TrackedFrame& Tracker::track(int64_t stamp_ns, const avm_point_cloud_view&
       // The fusion mode's estimate after the correction: the match weighed against the
       // prediction by their covariances (modes that reset to the measurement return it).
       // Corrections always come from here, so the mode's odom is the tracker's.
-      frame.T_odom_base = predicted(*fusion_, stamp_ns);
+      frame.T_odom_base = predicted(*fusion_, stamp_ns, &frame.covariance);
     }
   }
   // P(t) after the correction: the next frame's predicted motion starts here.

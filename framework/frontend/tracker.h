@@ -54,6 +54,9 @@ struct TrackedFrame {
   bool matched = false;      // a converged match set the pose
   bool attempted = false;    // the matcher ran
   avm_match_result match{};  // valid when attempted
+  // The fusion mode's covariance at stamp_ns: after the match's correction when matched, else
+  // the prediction's (right perturbation, avm_covariance).
+  avm_covariance covariance{};
   KeyframeDecision keyframe;
   int64_t keyframe_id = -1;  // ≥ 0 when this frame became a keyframe
 };

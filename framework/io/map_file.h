@@ -21,6 +21,7 @@
 #define AVM_FRAMEWORK_IO_MAP_FILE_H_
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -142,6 +143,22 @@ GlobalMap parse_map(const uint8_t* bytes, size_t size, const std::string& what);
 // "<path>.partial" then renames it, so an existing file is replaced only by a complete one.
 void save_map(const GlobalMap& map, const std::filesystem::path& path);
 GlobalMap load_map(const std::filesystem::path& path);
+
+// Calls visit(x_map, y_map, point) for every point of every submap, in file order, with
+// p_map = T_map_submap ∘ p_submap (the map image and the evaluations all place points so).
+template <typename Visit>
+void for_each_point_in_map(const GlobalMap& map, Visit visit) {
+  for (const MapSubmap& submap : map.submaps) {
+    const PlanarPose& T = submap.T_map_submap;
+    const double c = std::cos(T.yaw);
+    const double s = std::sin(T.yaw);
+    for (const MapPoint& p : submap.points) {
+      const double x = static_cast<double>(p.x);
+      const double y = static_cast<double>(p.y);
+      visit(c * x - s * y + T.x, s * x + c * y + T.y, p);
+    }
+  }
+}
 
 }  // namespace avm::io
 

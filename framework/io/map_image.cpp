@@ -36,24 +36,14 @@ struct Extent {
   }
 };
 
-// Calls visit(x_map, y_map, class_id) for every drawn point (class ≠ 0), p_map = T_map_submap ∘
-// p_submap, in drawing order. The extent pass and the drawing pass both use it, so they see the
+// Calls visit(x_map, y_map, class_id) for every drawn point (class ≠ 0), in drawing order
+// (for_each_point_in_map). The extent pass and the drawing pass both use it, so they see the
 // same doubles.
 template <typename Visit>
 void for_each_drawn_point(const GlobalMap& map, Visit visit) {
-  for (const MapSubmap& submap : map.submaps) {
-    const PlanarPose& T = submap.T_map_submap;
-    const double c = std::cos(T.yaw);
-    const double s = std::sin(T.yaw);
-    for (const MapPoint& p : submap.points) {
-      if (p.class_id == 0) {
-        continue;
-      }
-      const double x = static_cast<double>(p.x);
-      const double y = static_cast<double>(p.y);
-      visit(c * x - s * y + T.x, s * x + c * y + T.y, p.class_id);
-    }
-  }
+  for_each_point_in_map(map, [&](double x, double y, const MapPoint& p) {
+    if (p.class_id != 0) visit(x, y, p.class_id);
+  });
 }
 
 cv::Scalar scalar(const Bgr& bgr) { return cv::Scalar(bgr[0], bgr[1], bgr[2]); }

@@ -50,13 +50,12 @@ dds::Vector6d LiveOutputs::twist(int64_t stamp_ns, dds::Covariance* covariance) 
   return v;
 }
 
-void LiveOutputs::on_pose(int64_t stamp_ns, const Eigen::Isometry3d& T_odom_base, bool matched) {
+void LiveOutputs::on_pose(int64_t stamp_ns, const Eigen::Isometry3d& T_odom_base,
+                          const avm_covariance& covariance, bool matched) {
   dds::FrameSample s;
   s.stamp_ns = stamp_ns;
   s.T_odom_base = T_odom_base;
-  const avm_stamped_pose estimate = fusion_->predict(stamp_ns);
-  s.pose_covariance = dds::ros_pose_covariance(matrix_of(estimate.covariance),
-                                               T_odom_base.linear());
+  s.pose_covariance = dds::ros_pose_covariance(matrix_of(covariance), T_odom_base.linear());
   try {
     s.twist = twist(stamp_ns, &s.twist_covariance);
   } catch (const sdk::Error& e) {

@@ -36,7 +36,10 @@ class LiveOutputs {
               const runtime::InitializationGate* gate, double map_voxel_m);
 
   // Pipeline thread.
-  void on_pose(int64_t stamp_ns, const Eigen::Isometry3d& T_odom_base, bool matched);
+  // `covariance`: the fusion mode's at the stamp (TrackedFrame::covariance, or the
+  // prediction's).
+  void on_pose(int64_t stamp_ns, const Eigen::Isometry3d& T_odom_base,
+               const avm_covariance& covariance, bool matched);
   void on_unposed_frame(int64_t stamp_ns);  // a frame before initialization
   void on_finished(int64_t stamp_ns);
   // The thread that runs the Mapper (MappingStage::Observer).

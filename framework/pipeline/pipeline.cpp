@@ -96,7 +96,8 @@ class PipelineConsumer : public runtime::EventConsumer {
           check_pose(T_odom_base, event.stamp_ns);
           trajectory_.push_back(to_stamped_pose(T_odom_base));
           if (live_ != nullptr && tracker_ == nullptr) {
-            live_->on_pose(event.stamp_ns, rig::from_avm_pose(T_odom_base.pose), false);
+            live_->on_pose(event.stamp_ns, rig::from_avm_pose(T_odom_base.pose),
+                           T_odom_base.covariance, false);
           }
         } else if (live_ != nullptr && gate_ != nullptr && !gate_->initialized()) {
           live_->on_unposed_frame(event.stamp_ns);
@@ -180,7 +181,7 @@ class PipelineConsumer : public runtime::EventConsumer {
     tracking_time_.add_since(start);
     tracked_.push_back(to_stamped_pose(t.stamp_ns, t.T_odom_base));
     if (live_ != nullptr) {
-      live_->on_pose(t.stamp_ns, t.T_odom_base, t.matched);
+      live_->on_pose(t.stamp_ns, t.T_odom_base, t.covariance, t.matched);
     }
     if (t.keyframe_id >= 0) {
       // The run directory lists keyframes; their points go to the map, not here.
