@@ -190,7 +190,8 @@ int run(const RunOptions& options) {
               << t["matched"].get<int64_t>() << " matched by "
               << (t["matcher"].get<std::string>().empty() ? std::string("no matcher")
                                                           : t["matcher"].get<std::string>())
-              << " (" << t["degenerate"].get<int64_t>() << " degenerate), "
+              << " (" << t["degenerate"].get<int64_t>() << " degenerate, "
+              << t["gated"].get<int64_t>() << " down-weighted by the gate), "
               << t["keyframes"].get<int64_t>() << " keyframes; mean match score "
               << std::round(t["mean_score"].get<double>() * 1000.0) / 1000.0 << "\n";
   }

@@ -53,8 +53,8 @@ bool operator==(const RigSelection& a, const RigSelection& b) {
 bool operator==(const InitOptions& a, const InitOptions& b) { return a.timeout_s == b.timeout_s; }
 
 bool operator==(const RuntimeOptions& a, const RuntimeOptions& b) {
-  return a.mode == b.mode && a.strict == b.strict &&
-         a.reorder_window_s == b.reorder_window_s && a.realtime_rate == b.realtime_rate;
+  return a.mode == b.mode && a.strict == b.strict && a.reorder_window_s == b.reorder_window_s &&
+         a.realtime_rate == b.realtime_rate;
 }
 
 bool operator==(const KeyframeOptions& a, const KeyframeOptions& b) {
@@ -65,7 +65,8 @@ bool operator==(const KeyframeOptions& a, const KeyframeOptions& b) {
 
 bool operator==(const TrackingOptions& a, const TrackingOptions& b) {
   return a.local_map_keyframes == b.local_map_keyframes &&
-         a.min_match_points == b.min_match_points && a.voxel_m == b.voxel_m;
+         a.min_match_points == b.min_match_points && a.voxel_m == b.voxel_m &&
+         a.match_gate == b.match_gate;
 }
 
 bool operator==(const ExtractionOptions& a, const ExtractionOptions& b) {
@@ -86,8 +87,8 @@ bool operator==(const SubmapOptions& a, const SubmapOptions& b) {
 }
 
 bool operator==(const PoseGraphOptions& a, const PoseGraphOptions& b) {
-  return a.mode == b.mode && a.max_iterations == b.max_iterations &&
-         a.loop_loss == b.loop_loss && a.loop_loss_scale == b.loop_loss_scale;
+  return a.mode == b.mode && a.max_iterations == b.max_iterations && a.loop_loss == b.loop_loss &&
+         a.loop_loss_scale == b.loop_loss_scale;
 }
 
 bool operator==(const BackendOptions& a, const BackendOptions& b) {
@@ -97,11 +98,11 @@ bool operator==(const BackendOptions& a, const BackendOptions& b) {
 }
 
 bool operator==(const DdsOptions& a, const DdsOptions& b) {
-  return a.enabled == b.enabled && a.domain_id == b.domain_id &&
-         a.topic_prefix == b.topic_prefix && a.peers == b.peers &&
-         a.publish_odom_tf == b.publish_odom_tf && a.deadline_s == b.deadline_s &&
-         a.queue_capacity == b.queue_capacity && a.wait_for_subscribers == b.wait_for_subscribers &&
-         a.wait_timeout_s == b.wait_timeout_s && a.linger_s == b.linger_s;
+  return a.enabled == b.enabled && a.domain_id == b.domain_id && a.topic_prefix == b.topic_prefix &&
+         a.peers == b.peers && a.publish_odom_tf == b.publish_odom_tf &&
+         a.deadline_s == b.deadline_s && a.queue_capacity == b.queue_capacity &&
+         a.wait_for_subscribers == b.wait_for_subscribers && a.wait_timeout_s == b.wait_timeout_s &&
+         a.linger_s == b.linger_s;
 }
 
 bool operator==(const OutputOptions& a, const OutputOptions& b) {

@@ -66,6 +66,8 @@ struct TrackingOptions {
   int local_map_keyframes = 10;  // recent keyframes whose points the matcher registers against
   int min_match_points = 30;     // fewer points in a frame (after the voxel filter): no match
   double voxel_m = 0.1;          // per-class voxel filter of frame and local map [m]; 0 = off
+  double match_gate = 300.0;     // squared Mahalanobis distance beyond which a match is
+                                 // down-weighted (tracker.h); 0 = off
 };
 
 struct ExtractionOptions {
@@ -119,8 +121,8 @@ struct BackendOptions {
 
 // docs/dds.md.
 struct DdsOptions {
-  bool enabled = false;  // publish pose, odometry, tf, status, map
-  int domain_id = -1;    // -1: $ROS_DOMAIN_ID when set, else 0
+  bool enabled = false;                   // publish pose, odometry, tf, status, map
+  int domain_id = -1;                     // -1: $ROS_DOMAIN_ID when set, else 0
   std::string topic_prefix = "avm_slam";  // rt/<prefix>/pose, ...; rt/tf always
   // Unicast discovery peers; [] = Cyclone's own configuration ($CYCLONEDDS_URI or multicast).
   std::vector<std::string> peers = {"127.0.0.1"};

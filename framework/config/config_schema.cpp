@@ -130,7 +130,12 @@ Field build() {
                     value_field(ParamSpec::Double("voxel_m", tr.voxel_m, "m",
                                                   "per-class voxel filter of frame and local "
                                                   "map; 0 = off")
-                                    .range(0.0, 1.0))}),
+                                    .range(0.0, 1.0)),
+                    value_field(ParamSpec::Double("match_gate", tr.match_gate, "",
+                                                  "squared Mahalanobis distance of a match from "
+                                                  "the prediction beyond which its covariance "
+                                                  "is inflated by d²/gate; 0 = off")
+                                    .range(0.0, 1e12))}),
                section_field("extraction", "semantic points from the labelled BEV (paper Eq. 3, 4)",
                              {value_field(ParamSpec::Int("pixel_stride", ex.pixel_stride, "px",
                                                          "use every n-th BEV pixel in u and v")
@@ -138,8 +143,7 @@ Field build() {
                               value_field(ParamSpec::Int("max_points", ex.max_points, "",
                                                          "per frame; thinned evenly beyond it")
                                               .range(1, 10000000)),
-                              value_field(ParamSpec::Bool("skip_flare_pixels",
-                                                          ex.skip_flare_pixels,
+                              value_field(ParamSpec::Bool("skip_flare_pixels", ex.skip_flare_pixels,
                                                           "pixels the flare remover marks give "
                                                           "no point"))})}),
           section_field(
@@ -147,14 +151,14 @@ Field build() {
               {value_field(ParamSpec::Bool("enabled", d.backend.enabled,
                                            "submaps and the global map from the tracked "
                                            "keyframes (needs tracking)")),
-               value_field(ParamSpec::Bool("kinematic_constraints",
-                                           d.backend.kinematic_constraints,
+               value_field(ParamSpec::Bool("kinematic_constraints", d.backend.kinematic_constraints,
                                            "keyframe-keyframe edges from the fusion mode's "
                                            "pre-integration (the paper's Add.)")),
                plugin_slot_field("loop_detector", AVM_FAMILY_LOOP_DETECTOR,
                                  "loop closure between submaps (ordinary or spq)"),
                value_field(ParamSpec::Int("loop_query_keyframes", d.backend.loop_query_keyframes,
-                                          "", "keyframes whose points form a keyframe's loop "
+                                          "",
+                                          "keyframes whose points form a keyframe's loop "
                                           "query (itself and those before it); 1 = itself")
                                .range(1, 1000)),
                section_field(
@@ -170,22 +174,24 @@ Field build() {
                                                   "per-class voxel filter of a frozen "
                                                   "submap's points; 0 = off")
                                     .range(0.0, 1.0))}),
-               section_field("pose_graph", "global optimizer (Ceres)",
-                             {value_field(ParamSpec::Enum(
-                                  "mode", pose_graph_mode_name(pg.mode), {"se2", "se3"},
-                                  "se2: x, y, yaw (DESIGN §5); se3: full pose")),
-                              value_field(ParamSpec::Int("max_iterations", pg.max_iterations, "",
-                                                         "solver iterations per optimization")
-                                              .range(1, 100000)),
-                              value_field(ParamSpec::Enum(
-                                  "loop_loss", loop_loss_name(pg.loop_loss),
-                                  {"cauchy", "huber", "none"}, "robust loss of the loop edges")),
-                              value_field(ParamSpec::Double("loop_loss_scale", pg.loop_loss_scale,
-                                                            "", "robust loss scale, in whitened "
-                                                            "residual units")
-                                              .range(1e-6, 1e6))})}),
+               section_field(
+                   "pose_graph", "global optimizer (Ceres)",
+                   {value_field(ParamSpec::Enum("mode", pose_graph_mode_name(pg.mode),
+                                                {"se2", "se3"},
+                                                "se2: x, y, yaw (DESIGN §5); se3: full pose")),
+                    value_field(ParamSpec::Int("max_iterations", pg.max_iterations, "",
+                                               "solver iterations per optimization")
+                                    .range(1, 100000)),
+                    value_field(ParamSpec::Enum("loop_loss", loop_loss_name(pg.loop_loss),
+                                                {"cauchy", "huber", "none"},
+                                                "robust loss of the loop edges")),
+                    value_field(ParamSpec::Double("loop_loss_scale", pg.loop_loss_scale, "",
+                                                  "robust loss scale, in whitened "
+                                                  "residual units")
+                                    .range(1e-6, 1e6))})}),
           section_field(
-              "output", "what the run writes",
+              "output",
+              "what the run writes",
               {run_dir,
                value_field(ParamSpec::Int("save_label_images_every", out.save_label_images_every,
                                           "", "every n-th keyframe's label image; 0 = none")
@@ -221,8 +227,8 @@ Field build() {
                                                "frames waiting for the publishing thread; "
                                                "the oldest is dropped when full")
                                     .range(1, 100000)),
-                    value_field(ParamSpec::Int("wait_for_subscribers",
-                                               out.dds.wait_for_subscribers, "",
+                    value_field(ParamSpec::Int("wait_for_subscribers", out.dds.wait_for_subscribers,
+                                               "",
                                                "before the run, wait for this many pose "
                                                "subscribers")
                                     .range(0, 1000)),

@@ -2,8 +2,10 @@
 // Copyright 2026 The avm-slam Authors
 #include "framework/frontend/tracker.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "framework/rig/sdk_rig.h"
@@ -17,6 +19,32 @@ Eigen::Isometry3d predicted(const sdk::FusionMode& fusion, int64_t stamp_ns,
   const avm_stamped_pose p = fusion.predict(stamp_ns);
   *covariance = p.covariance;
   return planar_part(rig::from_avm_pose(p.pose));
+}
+
+// The planar (x, y, yaw) block of a right-perturbation covariance.
+Eigen::Matrix3d planar_block(const avm_covariance& c) {
+  constexpr int kIndex[3] = {0, 1, 5};
+  Eigen::Matrix3d m;
+  for (int r = 0; r < 3; ++r) {
+    for (int k = 0; k < 3; ++k) m(r, k) = c.m[kIndex[r] * 6 + kIndex[k]];
+  }
+  return m;
+}
+
+// d² of `measured` from `guess` (see tracker.h); nullopt when S is not positive definite.
+std::optional<double> mahalanobis2(const Eigen::Isometry3d& guess, const avm_covariance& P,
+                                   const Eigen::Isometry3d& measured, const avm_covariance& R) {
+  const Eigen::Isometry3d d = guess.inverse() * measured;
+  const double yaw = std::atan2(d.linear()(1, 0), d.linear()(0, 0));
+  // Planar SE(2) log: the translation through the inverse left Jacobian of the yaw.
+  const double half = 0.5 * yaw;
+  const double a = std::abs(yaw) < 1e-9 ? 1.0 : half * std::cos(half) / std::sin(half);
+  const Eigen::Vector3d delta(a * d.translation().x() + half * d.translation().y(),
+                              -half * d.translation().x() + a * d.translation().y(), yaw);
+  const Eigen::Matrix3d S = planar_block(P) + planar_block(R);
+  const Eigen::LLT<Eigen::Matrix3d> llt(S);
+  if (llt.info() != Eigen::Success || !delta.allFinite()) return std::nullopt;
+  return delta.dot(llt.solve(delta));
 }
 
 }  // namespace
@@ -39,8 +67,7 @@ std::vector<avm_point> voxel_filter(const avm_point* points, size_t count, doubl
   for (size_t i = 0; i < count; ++i) {
     const avm_point& p = points[i];
     uint64_t key = 0;
-    if (p.class_id != 0 && p.class_id != 255 &&
-        class_cell_key(p.x, p.y, p.class_id, inv, &key)) {
+    if (p.class_id != 0 && p.class_id != 255 && class_cell_key(p.x, p.y, p.class_id, inv, &key)) {
       entries.push_back({key, static_cast<uint32_t>(i)});
     }
   }
@@ -80,6 +107,9 @@ std::vector<std::string> validate(const TrackerOptions& o) {
   if (!(o.voxel_m >= 0.0 && o.voxel_m <= 1.0)) {
     problems.push_back("frontend.tracking.voxel_m: expected 0 to 1 m (0 = off)");
   }
+  if (!(o.match_gate >= 0.0)) {
+    problems.push_back("frontend.tracking.match_gate: expected ≥ 0 (0 = off)");
+  }
   return problems;
 }
 
@@ -104,18 +134,19 @@ const TrackedFrame& Tracker::track(int64_t stamp_ns, const avm_point_cloud_view&
   TrackedFrame frame;
   frame.stamp_ns = stamp_ns;
   const Eigen::Isometry3d prediction = predicted(*fusion_, stamp_ns, &frame.covariance);
-  frame.guess = last_prediction_ ? Eigen::Isometry3d(last_.T_odom_base *
-                                                     (last_prediction_->inverse() * prediction))
-                                 : prediction;
+  frame.guess =
+      last_prediction_
+          ? Eigen::Isometry3d(last_.T_odom_base * (last_prediction_->inverse() * prediction))
+          : prediction;
   frame.T_odom_base = frame.guess;
 
   source_ = voxel_filter(points.points, points.count, options_.voxel_m);
   if (matcher_ != nullptr && !local_map_.empty() &&
       source_.size() >= static_cast<size_t>(options_.min_match_points)) {
     frame.attempted = true;
-    frame.match = matcher_->match_target(
-        avm_point_cloud_view{stamp_ns, source_.data(), source_.size()},
-        rig::to_avm_pose(frame.guess));
+    frame.match =
+        matcher_->match_target(avm_point_cloud_view{stamp_ns, source_.data(), source_.size()},
+                               rig::to_avm_pose(frame.guess));
     ++stats_.attempted;
     if (frame.match.converged != 0) {
       frame.matched = true;
@@ -127,6 +158,15 @@ const TrackedFrame& Tracker::track(int64_t stamp_ns, const avm_point_cloud_view&
       measured.stamp_ns = stamp_ns;
       measured.pose = rig::to_avm_pose(frame.T_odom_base);
       measured.covariance = frame.match.covariance;
+      if (const auto d2 = mahalanobis2(frame.guess, frame.covariance, frame.T_odom_base,
+                                       frame.match.covariance)) {
+        frame.mahalanobis2 = *d2;
+        if (options_.match_gate > 0.0 && *d2 > options_.match_gate) {
+          frame.match_inflation = *d2 / options_.match_gate;
+          for (double& v : measured.covariance.m) v *= frame.match_inflation;
+          ++stats_.gated;
+        }
+      }
       fusion_->correct(measured);
       // The fusion mode's estimate after the correction: the match weighed against the
       // prediction by their covariances (modes that reset to the measurement return it).
@@ -176,8 +216,8 @@ void Tracker::rebuild_local_map() {
   }
   local_map_ = voxel_filter(merged.data(), merged.size(), options_.voxel_m);
   if (matcher_ != nullptr && !local_map_.empty()) {
-    matcher_->set_target(avm_point_cloud_view{local_.back().stamp_ns, local_map_.data(),
-                                              local_map_.size()});
+    matcher_->set_target(
+        avm_point_cloud_view{local_.back().stamp_ns, local_map_.data(), local_map_.size()});
   }
 }
 

@@ -17,6 +17,17 @@
 // guess along the degenerate direction inside the matcher, so the along-line motion is the
 // prediction's. Keyframes come from the keyframe filter (keyframe_filter.h).
 //
+// Gating: a converged match is compared with the prediction before it corrects the fusion
+// mode. With δ = Log(guess⁻¹ · T_match) over (x, y, yaw) and S = P_guess + R_match (both right
+// perturbations, planar blocks), d² = δᵀ S⁻¹ δ. When d² > match_gate, R_match is multiplied by
+// d² / match_gate before correct() and before the keyframe edge takes it, so the match moves the
+// estimate by no more than a match at the gate would (a robust, Huber-like update): a wrong
+// local minimum of the matcher (an aisle of look-alike lines) pulls the pose by millimetres
+// instead of metres. Along a degenerate direction R_match is huge, so δ there costs nothing.
+// The gate is loose by default because both covariances are optimistic: on the 1 km drives the
+// median d² of converged matches is about 34, where a consistent 3-dof estimate would give 2.4
+// (docs/frontend.md).
+//
 // The frame's points and the local map are voxel-filtered per class (voxel_filter below) before
 // matching, so the matcher's cost does not grow with the BEV resolution.
 //
@@ -43,6 +54,7 @@ struct TrackerOptions {
   int local_map_keyframes = 10;  // keyframes whose points form the matcher's target
   int min_match_points = 30;     // fewer semantic points in a frame: the guess stands
   double voxel_m = 0.1;          // [m] per-class voxel filter of the frame and the local map
+  double match_gate = 300.0;     // d² beyond which a match's covariance is inflated; 0 = off
 };
 
 std::vector<std::string> validate(const TrackerOptions& options);
@@ -51,9 +63,13 @@ struct TrackedFrame {
   int64_t stamp_ns = 0;
   Eigen::Isometry3d T_odom_base = Eigen::Isometry3d::Identity();  // tracked
   Eigen::Isometry3d guess = Eigen::Isometry3d::Identity();        // the prediction it started from
-  bool matched = false;      // a converged match set the pose
-  bool attempted = false;    // the matcher ran
-  avm_match_result match{};  // valid when attempted
+  bool matched = false;                                           // a converged match set the pose
+  bool attempted = false;                                         // the matcher ran
+  avm_match_result match{};                                       // valid when attempted
+  // When matched: the squared Mahalanobis distance of the match from the guess, and the factor
+  // (≥ 1) its covariance was multiplied by before it corrected the fusion mode (the gate).
+  double mahalanobis2 = 0.0;
+  double match_inflation = 1.0;
   // The fusion mode's covariance at stamp_ns: after the match's correction when matched, else
   // the prediction's (right perturbation, avm_covariance).
   avm_covariance covariance{};
@@ -76,6 +92,7 @@ struct TrackingStats {
   int64_t attempted = 0;
   int64_t matched = 0;
   int64_t degenerate = 0;
+  int64_t gated = 0;  // converged matches the gate down-weighted
   int64_t keyframes = 0;
   double mean_score = 0.0;  // over converged matches
 };
@@ -89,8 +106,8 @@ class Tracker {
  public:
   // `matcher` may be null (tracking is then the fusion prediction, with keyframes). Throws
   // std::invalid_argument for invalid options.
-  Tracker(const TrackerOptions& options, const sdk::FusionMode* fusion,
-          const sdk::Matcher* matcher, const Footprint& footprint);
+  Tracker(const TrackerOptions& options, const sdk::FusionMode* fusion, const sdk::Matcher* matcher,
+          const Footprint& footprint);
 
   const TrackedFrame& track(int64_t stamp_ns, const avm_point_cloud_view& points);
 
@@ -105,8 +122,8 @@ class Tracker {
   const sdk::Matcher* matcher_;
   KeyframeFilter filter_;
   std::deque<Keyframe> local_;
-  std::vector<avm_point> local_map_;  // in odom, voxel-filtered
-  std::vector<avm_point> source_;     // the current frame, voxel-filtered
+  std::vector<avm_point> local_map_;                  // in odom, voxel-filtered
+  std::vector<avm_point> source_;                     // the current frame, voxel-filtered
   std::optional<Eigen::Isometry3d> last_prediction_;  // P(t_prev), after correction
   TrackedFrame last_;
   int64_t next_keyframe_id_ = 0;

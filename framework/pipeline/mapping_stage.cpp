@@ -4,6 +4,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -24,6 +25,22 @@ using mapping::Pose2d;
 // 1° per keyframe gap, about a wheel odometry's over a few metres.
 const Eigen::Matrix3d kFallbackCovariance =
     Eigen::Vector3d(0.01, 0.01, std::pow(M_PI / 180.0, 2)).asDiagonal();
+
+// The largest variance a tracking edge takes from a gated match: the matcher's own for an
+// unmeasured direction (semantic_icp.h), so that inflating it keeps the edge's information
+// well-conditioned.
+constexpr double kMaxTrackingVariance = 1e4;
+
+// The match's covariance multiplied by the tracker's gate factor (tracker.h), each eigenvalue
+// capped at kMaxTrackingVariance.
+Eigen::Matrix3d gated_covariance(const Eigen::Matrix3d& covariance, double inflation) {
+  if (inflation == 1.0) return covariance;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(0.5 *
+                                                             (covariance + covariance.transpose()));
+  const Eigen::Vector3d values =
+      (inflation * eigen.eigenvalues()).cwiseMin(kMaxTrackingVariance).cwiseMax(0.0);
+  return eigen.eigenvectors() * values.asDiagonal() * eigen.eigenvectors().transpose();
+}
 
 mapping::MapperOptions mapper_options(const config::BackendOptions& o) {
   if (o.pose_graph.mode == config::PoseGraphMode::kSe3) {
@@ -181,7 +198,9 @@ void MappingStage::on_keyframe(const frontend::TrackedFrame& frame,
     Eigen::Matrix3d predicted = kFallbackCovariance;
     kf.kinematic = kinematic(previous_->stamp_ns, keyframe.stamp_ns, &predicted);
     const Eigen::Matrix3d tracked =
-        frame.matched ? mapping::planar_covariance(frame.match.covariance) : predicted;
+        frame.matched ? gated_covariance(mapping::planar_covariance(frame.match.covariance),
+                                         frame.match_inflation)
+                      : predicted;
     try {
       kf.tracking = mapping::tracking_constraint(mapping::planar_pose(previous_->T_odom_base),
                                                  kf.T_odom_keyframe, tracked);

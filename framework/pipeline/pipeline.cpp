@@ -2,6 +2,8 @@
 // Copyright 2026 The avm-slam Authors
 #include "framework/pipeline/pipeline.h"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,8 +13,6 @@
 #include <optional>
 #include <stdexcept>
 #include <thread>
-
-#include <spdlog/spdlog.h>
 
 #include "avm/sdk/sdk.h"
 #include "framework/config/document_emitter.h"
@@ -123,14 +123,13 @@ class PipelineConsumer : public runtime::EventConsumer {
     if (cache_ == nullptr) return;
     replay_cached_frames(std::numeric_limits<int64_t>::max());
     if (next_cached_ < cache_->frames.size()) {
-      throw sdk::Error(AVM_ERROR_RUNTIME,
-                       "frontend.perception_cache: " +
-                           std::to_string(cache_->frames.size() - next_cached_) +
-                           " cached frames from t=" +
-                           runtime::format_stamp(cache_->frames[next_cached_].stamp_ns) +
-                           " s lie beyond this source's motion data (" +
-                           std::to_string(motion_samples_) +
-                           " samples): the cache was recorded from another drive");
+      throw sdk::Error(
+          AVM_ERROR_RUNTIME,
+          "frontend.perception_cache: " + std::to_string(cache_->frames.size() - next_cached_) +
+              " cached frames from t=" +
+              runtime::format_stamp(cache_->frames[next_cached_].stamp_ns) +
+              " s lie beyond this source's motion data (" + std::to_string(motion_samples_) +
+              " samples): the cache was recorded from another drive");
     }
   }
 
@@ -184,8 +183,8 @@ class PipelineConsumer : public runtime::EventConsumer {
       check_pose(T_odom_base, event.stamp_ns);
       trajectory_.push_back(to_stamped_pose(T_odom_base));
       if (live_ != nullptr && tracker_ == nullptr) {
-        live_->on_pose(event.stamp_ns, rig::from_avm_pose(T_odom_base.pose),
-                       T_odom_base.covariance, false);
+        live_->on_pose(event.stamp_ns, rig::from_avm_pose(T_odom_base.pose), T_odom_base.covariance,
+                       false);
       }
     } else if (live_ != nullptr && gate_ != nullptr && !gate_->initialized()) {
       live_->on_unposed_frame(event.stamp_ns);
@@ -209,11 +208,12 @@ class PipelineConsumer : public runtime::EventConsumer {
           f.stamp_ns > next_motion_stamp_ns) {
         throw sdk::Error(AVM_ERROR_RUNTIME,
                          "frontend.perception_cache: the cached frame at t=" +
-                             runtime::format_stamp(f.stamp_ns) + " s does not fit this source's "
+                             runtime::format_stamp(f.stamp_ns) +
+                             " s does not fit this source's "
                              "motion data (recorded after " +
                              std::to_string(f.motion_samples_before) + " motion samples; here " +
-                             std::to_string(motion_samples_) + " samples end at t=" +
-                             runtime::format_stamp(last_motion_stamp_ns_) +
+                             std::to_string(motion_samples_) +
+                             " samples end at t=" + runtime::format_stamp(last_motion_stamp_ns_) +
                              " s): the cache was recorded from another drive");
       }
       runtime::SensorEvent stand_in;
@@ -277,12 +277,13 @@ class PipelineConsumer : public runtime::EventConsumer {
       }
     }
     const avm_match_result& m = t.match;
-    char line[320];
-    std::snprintf(line, sizeof(line), "%s,%d,%d,%d,%.4f,%.4f,%.6g,%d,%d,%s\n",
-                  runtime::format_stamp(t.stamp_ns).c_str(), t.attempted ? 1 : 0,
-                  t.matched ? 1 : 0, t.attempted ? m.iterations : 0, t.attempted ? m.score : 0.0,
+    char line[384];
+    std::snprintf(line, sizeof(line), "%s,%d,%d,%d,%.4f,%.4f,%.6g,%d,%.6g,%.6g,%d,%s\n",
+                  runtime::format_stamp(t.stamp_ns).c_str(), t.attempted ? 1 : 0, t.matched ? 1 : 0,
+                  t.attempted ? m.iterations : 0, t.attempted ? m.score : 0.0,
                   t.attempted ? m.rmse : 0.0, t.attempted ? m.min_eigenvalue : 0.0,
-                  t.attempted ? m.degenerate : 0, static_cast<int>(frame.points.count),
+                  t.attempted ? m.degenerate : 0, t.mahalanobis2, t.match_inflation,
+                  static_cast<int>(frame.points.count),
                   t.keyframe_id >= 0 ? frontend::keyframe_reason_name(t.keyframe.reason) : "");
     tracking_csv_ += line;
   }
@@ -293,9 +294,9 @@ class PipelineConsumer : public runtime::EventConsumer {
   frontend::Tracker* tracker_;
   MappingStage* mapping_;
   LabelSamples* samples_;
-  LiveOutputs* live_;  // null without DDS
-  RunProgress* progress_;  // null: no progress line
-  const frontend::PerceptionCache* cache_;        // null: perceive the source's images
+  LiveOutputs* live_;                              // null without DDS
+  RunProgress* progress_;                          // null: no progress line
+  const frontend::PerceptionCache* cache_;         // null: perceive the source's images
   frontend::PerceptionCacheWriter* cache_writer_;  // null: record nothing
   size_t next_cached_ = 0;
   uint64_t motion_samples_ = 0;  // IMU and wheel events consumed
@@ -409,22 +410,24 @@ frontend::TrackerOptions tracker_options(const config::FrontendOptions& f) {
   o.local_map_keyframes = f.tracking.local_map_keyframes;
   o.min_match_points = f.tracking.min_match_points;
   o.voxel_m = f.tracking.voxel_m;
+  o.match_gate = f.tracking.match_gate;
   return o;
 }
 
 // trajectory.tum (tracked), keyframes.tum, keyframes.csv and tracking.csv.
 void write_tracking(const PipelineConsumer& consumer, const PipelineOptions& options,
                     const io::RunDirectory& run) {
-  const std::string how = options.frontend.matcher.enabled()
-                              ? "fusion prediction refined by matcher '" +
-                                    options.frontend.matcher.plugin + "'"
-                              : "fusion prediction; no matcher configured";
+  const std::string how =
+      options.frontend.matcher.enabled()
+          ? "fusion prediction refined by matcher '" + options.frontend.matcher.plugin + "'"
+          : "fusion prediction; no matcher configured";
   run.write_trajectory("trajectory.tum", consumer.tracked(),
                        {"T_odom_base of base_link at each perception frame, tracked (" + how + ")",
                         "stamp tx ty tz qx qy qz qw"});
   std::vector<io::StampedPose> poses;
-  std::string csv = "# keyframes of the tracking front-end (docs/run-output.md)\n"
-                    "id,stamp,reason,difference,points,x,y,yaw\n";
+  std::string csv =
+      "# keyframes of the tracking front-end (docs/run-output.md)\n"
+      "id,stamp,reason,difference,points,x,y,yaw\n";
   for (const frontend::Keyframe& kf : consumer.keyframes()) {
     poses.push_back(to_stamped_pose(kf.stamp_ns, kf.T_odom_base));
     const double yaw = std::atan2(kf.T_odom_base.linear()(1, 0), kf.T_odom_base.linear()(0, 0));
@@ -440,8 +443,8 @@ void write_tracking(const PipelineConsumer& consumer, const PipelineOptions& opt
   run.write_text("keyframes.csv", csv);
   run.write_text("tracking.csv",
                  "# one row per tracked frame (docs/run-output.md)\n"
-                 "stamp,attempted,matched,iterations,score,rmse,min_eigenvalue,degenerate,points,"
-                 "keyframe\n" +
+                 "stamp,attempted,matched,iterations,score,rmse,min_eigenvalue,degenerate,"
+                 "mahalanobis2,inflation,points,keyframe\n" +
                      consumer.tracking_csv());
 }
 
@@ -466,8 +469,10 @@ void announce_and_wait(dds::Publisher& publisher, const DdsRunOptions& o) {
   if (o.wait_for_subscribers > 0) {
     const int matched = p->wait_for_subscribers(o.wait_for_subscribers, o.wait_timeout_s);
     if (matched < o.wait_for_subscribers) {
-      spdlog::warn("DDS: {} of {} subscriber(s) after {:.1f} s (output.dds.wait_timeout_s); "
-                   "starting anyway", matched, o.wait_for_subscribers, o.wait_timeout_s);
+      spdlog::warn(
+          "DDS: {} of {} subscriber(s) after {:.1f} s (output.dds.wait_timeout_s); "
+          "starting anyway",
+          matched, o.wait_for_subscribers, o.wait_timeout_s);
     } else {
       spdlog::info("DDS: {} subscriber(s) matched", matched);
     }
@@ -563,8 +568,7 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
   if (fusion_client && (perception || cache)) {
     if (options.frontend.matcher.enabled()) {
       matcher = registry.create(AVM_FAMILY_MATCHER, options.frontend.matcher.plugin,
-                                options.frontend.matcher.params,
-                                with_rig("frontend.matcher"));
+                                options.frontend.matcher.params, with_rig("frontend.matcher"));
       matcher_client = matcher->client<sdk::Matcher, avm_matcher_table>();
     }
     try {
@@ -608,8 +612,8 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
   std::optional<MappingStage> mapping;
   if (tracker && options.backend.enabled) {
     mapping.emplace(options.backend, options.classes, &*fusion_client,
-                    loop_closure ? loop_closure->detector() : nullptr,
-                    options.save_mapping_input, /*asynchronous=*/options.real_time);
+                    loop_closure ? loop_closure->detector() : nullptr, options.save_mapping_input,
+                    /*asynchronous=*/options.real_time);
   }
   if (live && mapping) {
     mapping->set_observer([&live](const mapping::Mapper& mapper, int64_t stamp_ns) {
@@ -680,10 +684,11 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
     report.poses = static_cast<int64_t>(consumer.tracked().size());
     report.keyframes = static_cast<int64_t>(consumer.keyframes().size());
     const frontend::TrackingStats& st = tracker->stats();
-    summary["tracking"] = {{"frames", st.frames},         {"matched", st.matched},
-                           {"attempted", st.attempted},   {"degenerate", st.degenerate},
-                           {"keyframes", st.keyframes},   {"mean_score", st.mean_score},
-                           {"matcher", options.frontend.matcher.plugin}};
+    summary["tracking"] = {
+        {"frames", st.frames},         {"matched", st.matched},
+        {"attempted", st.attempted},   {"degenerate", st.degenerate},
+        {"gated", st.gated},           {"keyframes", st.keyframes},
+        {"mean_score", st.mean_score}, {"matcher", options.frontend.matcher.plugin}};
     report.tracking = summary["tracking"];
     if (mapping) {
       mapping->finish(consumer.tracked(), run);
@@ -696,7 +701,8 @@ RunReport run_pipeline(const plugin::PluginRegistry& registry, const PipelineOpt
                           "stamp tx ty tz qx qy qz qw"});
   }
   if (live) {
-    const std::vector<io::StampedPose>& poses = tracker ? consumer.tracked() : consumer.trajectory();
+    const std::vector<io::StampedPose>& poses =
+        tracker ? consumer.tracked() : consumer.trajectory();
     live->on_finished(poses.empty() ? 0 : poses.back().stamp_ns);
   }
   if (!consumer.truth().empty()) {

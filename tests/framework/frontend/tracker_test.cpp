@@ -5,7 +5,8 @@
 // (icp_line) flags every match degenerate, the lateral offset and the heading are corrected,
 // and the along-line motion is the prediction's. The prediction is test_fusion_mode's wheel
 // odometry, 10 % fast and turning slightly (the right wheel's ticks come faster), so that both
-// the along-line error (kept) and the lateral/heading error (corrected) are visible.
+// the along-line error (kept) and the lateral/heading error (corrected) are visible. The gate
+// test shifts one frame's points sideways, as a wrong local minimum would move a match.
 #include "framework/frontend/tracker.h"
 
 #include <gtest/gtest.h>
@@ -30,9 +31,9 @@ const plugin::PluginRegistry& registry() {
   return r;
 }
 
-constexpr double kSpeed = 1.0;           // [m/s] true, along odom x
-constexpr double kPredictedScale = 1.1;  // the wheels' speed is 10 % high
-constexpr double kTrack = 1.6;           // [m] test_fusion_mode's default
+constexpr double kSpeed = 1.0;                                // [m/s] true, along odom x
+constexpr double kPredictedScale = 1.1;                       // the wheels' speed is 10 % high
+constexpr double kTrack = 1.6;                                // [m] test_fusion_mode's default
 constexpr double kMetresPerTick = 2.0 * M_PI * 0.3 / 4096.0;  // its default radius and ticks
 
 // The corridor in odom: two lane lines along x at y = ±1.5 m, a point every 2 cm.
@@ -96,6 +97,64 @@ TEST(TrackerTest, ACorridorOfParallelLinesKeepsThePredictedAlongLineMotion) {
   // unmodelled turn (yaw_rate) bends the prediction a little, which the matches undo.
   EXPECT_NEAR(predicted_x, 10.0 * (left + right) / 2.0, 0.05);
   EXPECT_GT(yaw_rate, 0.0);
+}
+
+// One frame's points are shifted 0.5 m sideways: the match follows them with a covariance of
+// about a centimetre, so its d² from the prediction is far beyond the gate and its covariance is
+// inflated by exactly d² / match_gate; with the gate off nothing is inflated. (test_fusion_mode
+// resets to every correction, so the poses, and with them every d², are the same both ways.)
+TEST(TrackerTest, TheGateInflatesTheCovarianceOfAMatchFarFromThePrediction) {
+  struct Row {
+    double d2, inflation;
+    bool matched;
+  };
+  const auto run = [](double gate, int shifted_frame, int64_t* gated) {
+    sdk::ParamSet fusion_params;
+    fusion_params.set("mode", sdk::ParamValue::Enum("wheel"));
+    const plugin::PluginInstance fusion_instance =
+        registry().create(AVM_FAMILY_FUSION_MODE, "test_fusion_mode", fusion_params, {});
+    const plugin::PluginInstance matcher_instance =
+        registry().create(AVM_FAMILY_MATCHER, "icp_line", {}, {});
+    const auto fusion = fusion_instance.client<sdk::FusionMode, avm_fusion_mode_table>();
+    const auto matcher = matcher_instance.client<sdk::Matcher, avm_matcher_table>();
+    TrackerOptions options;
+    options.match_gate = gate;
+    Tracker tracker(options, &fusion, &matcher, Footprint{-7.0, 10.0, -7.0, 7.0});
+    std::vector<Row> rows;
+    for (int k = 0; k <= 200; ++k) {  // 4 s, wheels at 50 Hz, frames at 10 Hz, true speed
+      const int64_t stamp = static_cast<int64_t>(k) * 20'000'000;
+      const int64_t ticks = std::llround(kSpeed * k * 0.02 / kMetresPerTick);
+      fusion.add_wheels(avm_wheel_sample{stamp, {0, 0, ticks, ticks}, 0xC});
+      if (k % 5 != 0 || k == 0) continue;
+      std::vector<avm_point> pts = frame_points(kSpeed * k * 0.02);
+      if (k == shifted_frame) {
+        for (avm_point& p : pts) p.y += 0.5f;
+      }
+      const TrackedFrame& t = tracker.track(stamp, {stamp, pts.data(), pts.size()});
+      rows.push_back({t.mahalanobis2, t.match_inflation, t.matched});
+    }
+    *gated = tracker.stats().gated;
+    return rows;
+  };
+  constexpr int kShifted = 150;
+  constexpr size_t kRow = kShifted / 5 - 1;
+  int64_t gated_on = 0, gated_off = 0;
+  const std::vector<Row> on = run(300.0, kShifted, &gated_on);
+  const std::vector<Row> off = run(0.0, kShifted, &gated_off);
+  ASSERT_EQ(on.size(), off.size());
+  ASSERT_TRUE(on[kRow].matched);
+  EXPECT_GT(on[kRow].d2, 1e3);  // 0.5 m where the match claims σ ≈ 1 cm: d² 1726 measured
+  EXPECT_DOUBLE_EQ(on[kRow].inflation, on[kRow].d2 / 300.0);
+  EXPECT_GE(gated_on, 1);
+  EXPECT_EQ(gated_off, 0);
+  int inflated = 0;
+  for (size_t i = 0; i < on.size(); ++i) {
+    EXPECT_DOUBLE_EQ(on[i].d2, off[i].d2) << "frame " << i;
+    EXPECT_EQ(off[i].inflation, 1.0) << "frame " << i;
+    EXPECT_EQ(on[i].inflation > 1.0, on[i].d2 > 300.0) << "frame " << i;
+    inflated += on[i].inflation > 1.0 ? 1 : 0;
+  }
+  EXPECT_EQ(inflated, gated_on);
 }
 
 }  // namespace
