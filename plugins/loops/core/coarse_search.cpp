@@ -117,28 +117,34 @@ size_t CoarseGrid::bytes() const {
 double CoarseMatcher::bound(const CoarseGrid& grid, int angle, int i0, int j0, int level) {
   ++evaluated_;
   const int pad = grid.pad();
-  const int stride = grid.stride();
   const int x_end = grid.width();
   const int y_end = grid.height();
   const Extent& e = extent_[static_cast<size_t>(angle)];
-  const bool inside = e.min_x + i0 >= -pad && e.max_x + i0 < x_end && e.min_y + j0 >= -pad &&
-                      e.max_y + j0 < y_end;
+  const bool x_inside = e.min_x + i0 >= -pad && e.max_x + i0 < x_end;
+  const bool y_inside = e.min_y + j0 >= -pad && e.max_y + j0 < y_end;
+  // A term's cell at this translation is at index base + offset of the level's data.
+  const int64_t base = int64_t{j0 + pad} * grid.stride() + (i0 + pad);
   const size_t* begin = term_begin_.data() + static_cast<size_t>(angle) * slots_;
+  const auto by_row = [](const Term& t, int32_t row) { return t.y < row; };
   int64_t sum = 0;
   for (size_t s = 0; s < slots_; ++s) {
     const uint8_t* m = grid.level(static_cast<int>(s), level);
-    if (inside) {
-      const uint8_t* origin = m + static_cast<ptrdiff_t>(j0 + pad) * stride + (i0 + pad);
-      for (size_t k = begin[s]; k < begin[s + 1]; ++k) {
-        sum += int64_t{terms_[k].weight} * origin[terms_[k].offset];
+    const Term* first = terms_.data() + begin[s];
+    const Term* last = terms_.data() + begin[s + 1];
+    if (!y_inside) {  // a slot's terms are sorted by row: keep the rows inside the grid
+      first = std::lower_bound(first, last, -pad - j0, by_row);
+      last = std::lower_bound(first, last, y_end - j0, by_row);
+    }
+    if (x_inside) {
+      for (const Term* t = first; t != last; ++t) {
+        sum += int64_t{t->weight} * m[base + t->offset];
       }
       continue;
     }
-    for (size_t k = begin[s]; k < begin[s + 1]; ++k) {
-      const int x = terms_[k].x + i0;
-      const int y = terms_[k].y + j0;
-      if (x >= -pad && x < x_end && y >= -pad && y < y_end) {
-        sum += int64_t{terms_[k].weight} * m[static_cast<size_t>(y + pad) * stride + (x + pad)];
+    for (const Term* t = first; t != last; ++t) {
+      const int x = t->x + i0;
+      if (x >= -pad && x < x_end) {
+        sum += int64_t{t->weight} * m[base + t->offset];
       }
     }
   }
@@ -150,10 +156,9 @@ void CoarseMatcher::build_terms(const CoarseGrid& grid, const Pose2& guess, int 
   const double r = grid.resolution_m();
   terms_.clear();
   term_begin_.assign(static_cast<size_t>(angles) * slots_ + 1, 0);
-  extent_.assign(static_cast<size_t>(angles), {std::numeric_limits<int32_t>::max(),
-                                               std::numeric_limits<int32_t>::min(),
-                                               std::numeric_limits<int32_t>::max(),
-                                               std::numeric_limits<int32_t>::min()});
+  extent_.assign(static_cast<size_t>(angles),
+                 {std::numeric_limits<int32_t>::max(), std::numeric_limits<int32_t>::min(),
+                  std::numeric_limits<int32_t>::max(), std::numeric_limits<int32_t>::min()});
   std::vector<Term> cells;
   for (int a = 0; a < angles; ++a) {
     const double yaw = guess.yaw + (a - half_angles) * step;
@@ -242,8 +247,8 @@ CoarseResult CoarseMatcher::search(const CoarseGrid& grid, const avm_point* poin
   min_score_ = o.min_score;
   exclude_i_ = o.exclude_i;
   exclude_j_ = o.exclude_j;
-  exclude_r2_ = o.exclude_radius_cells < 0.0 ? -1.0
-                                             : o.exclude_radius_cells * o.exclude_radius_cells;
+  exclude_r2_ =
+      o.exclude_radius_cells < 0.0 ? -1.0 : o.exclude_radius_cells * o.exclude_radius_cells;
   w_ = static_cast<int>(std::ceil(o.window_m / o.resolution_m - 1e-9));
   result.half_width_cells = w_;
 

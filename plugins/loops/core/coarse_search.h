@@ -29,8 +29,10 @@
 // children by bound, then x before y), so the result is deterministic.
 //
 // Evaluation: per yaw, keyframe points of one class that fall in the same cell are one term
-// weighted by their count, and a block whose every term lies inside the padded grid sums without
-// per-term range checks; the sums are integers, so both are exact.
+// weighted by their count. A block sums without per-term range checks in each axis its terms all
+// lie inside the padded grid in; otherwise the rows are clipped by binary search (a slot's terms
+// are sorted by row) and only the columns are checked per term. The sums are integers, so every
+// way is exact.
 //
 // Memory: per class present and level h ≤ H (2^H ≥ 2w + 1), one byte per cell over the
 // submap's bounding box (+3σ) padded by 2^H − 1 cells on its low sides. Not thread-safe per
@@ -109,7 +111,7 @@ struct CoarseResult {
   Pose2 T_submap_keyframe;  // the best pose (the guess when none was found)
   int best_i = 0;           // its translation offset from the guess [cells]
   int best_j = 0;
-  double score = -1.0;      // S at that pose; -1 when none was found
+  double score = -1.0;  // S at that pose; -1 when none was found
   int64_t bounds_evaluated = 0;
   int angles = 0;            // 2 K + 1
   int half_width_cells = 0;  // w
