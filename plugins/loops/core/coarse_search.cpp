@@ -159,7 +159,13 @@ void CoarseMatcher::build_terms(const CoarseGrid& grid, const Pose2& guess, int 
   extent_.assign(static_cast<size_t>(angles),
                  {std::numeric_limits<int32_t>::max(), std::numeric_limits<int32_t>::min(),
                   std::numeric_limits<int32_t>::max(), std::numeric_limits<int32_t>::min()});
-  std::vector<Term> cells;
+  // A cell's key orders cells row-major (the grid's memory order): y, then x, both biased to
+  // unsigned, so that sorting plain integers sorts the cells.
+  const auto key = [](int32_t x, int32_t y) {
+    return (uint64_t{static_cast<uint32_t>(y) ^ 0x80000000u} << 32) |
+           (static_cast<uint32_t>(x) ^ 0x80000000u);
+  };
+  std::vector<uint64_t>& cells = cell_keys_;
   for (int a = 0; a < angles; ++a) {
     const double yaw = guess.yaw + (a - half_angles) * step;
     const double c = std::cos(yaw);
@@ -175,17 +181,16 @@ void CoarseMatcher::build_terms(const CoarseGrid& grid, const Pose2& guess, int 
         // Far outside any grid: clamp so that offsets cannot overflow (the cell stays outside).
         const auto cx = static_cast<int32_t>(std::clamp(std::floor(x / r), -1e8, 1e8));
         const auto cy = static_cast<int32_t>(std::clamp(std::floor(y / r), -1e8, 1e8));
-        cells.push_back({cx, cy, int64_t{cy} * grid.stride() + cx, 1});
+        cells.push_back(key(cx, cy));
       }
-      std::sort(cells.begin(), cells.end(), [](const Term& l, const Term& m) {
-        return l.y != m.y ? l.y < m.y : l.x < m.x;  // row-major: memory order of the grid
-      });
-      for (const Term& t : cells) {
-        if (terms_.size() > term_begin_[static_cast<size_t>(a) * slots_ + slot] &&
-            terms_.back().x == t.x && terms_.back().y == t.y) {
-          ++terms_.back().weight;
-          continue;
-        }
+      std::sort(cells.begin(), cells.end());
+      for (size_t i = 0; i < cells.size();) {
+        size_t j = i + 1;
+        while (j < cells.size() && cells[j] == cells[i]) ++j;
+        const auto cx = static_cast<int32_t>(static_cast<uint32_t>(cells[i]) ^ 0x80000000u);
+        const auto cy = static_cast<int32_t>(static_cast<uint32_t>(cells[i] >> 32) ^ 0x80000000u);
+        const Term t{cx, cy, int64_t{cy} * grid.stride() + cx, static_cast<int32_t>(j - i)};
+        i = j;
         terms_.push_back(t);
         e = {std::min(e.min_x, t.x), std::max(e.max_x, t.x), std::min(e.min_y, t.y),
              std::max(e.max_y, t.y)};

@@ -157,6 +157,7 @@ class CoarseMatcher {
   std::vector<int> slot_begin_;
   size_t count_ = 0;  // N, points of classes 1..254 (those of absent classes included)
   std::vector<Term> terms_;
+  std::vector<uint64_t> cell_keys_;  // build_terms' scratch: one slot's cells at one yaw
   std::vector<size_t> term_begin_;
   std::vector<Extent> extent_;  // per yaw
   size_t slots_ = 0;

@@ -281,11 +281,15 @@ TEST(TrackingDrive, ThreeHundredMetreLoopDriveHoldsMapAccuracyAndLoopPrecision) 
 // keyframe. A 25 s stretch of the drive at twice real time, spq loop detection on: the map holds
 // every keyframe, keyframes arrived while the back-end was still busy with earlier ones (the
 // two ran at once), and the tracking thread's longest hand-over is a small fraction of the
-// back-end's longest keyframe (measured: see the printout; the ratio bound is 0.1).
+// back-end's longest keyframe (measured: see the printout; the ratio bound is 0.1). Keyframes
+// are taken at a 5 % new-cell difference instead of 50 %, so that they arrive faster than the
+// back-end's slower steps (a finished submap) take: with the default, after the coarse loop
+// search got faster, only 0–1 of 61 keyframes arrived while the back-end was busy.
 TEST(TrackingDrive, RealTimeTrackingNeverWaitsOnTheBackEnd) {
   const DriveRun r = run("realtime", "--set source.params.max_duration_s=25 "
                                      "--set runtime.mode=realtime --set runtime.realtime_rate=2 "
-                                     "--set backend.loop_detector.plugin=spq");
+                                     "--set backend.loop_detector.plugin=spq "
+                                     "--set frontend.keyframe.min_difference=0.05");
   ASSERT_EQ(r.command.exit_code, 0) << r.command.err;
   const nlohmann::json summary = nlohmann::json::parse(slurp(r.dir + "/summary.json"));
   const nlohmann::json& m = summary["mapping"];
