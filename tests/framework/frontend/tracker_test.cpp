@@ -31,6 +31,22 @@ const plugin::PluginRegistry& registry() {
   return r;
 }
 
+sdk::ParamSet wheel_mode() {
+  sdk::ParamSet params;
+  params.set("mode", sdk::ParamValue::Enum("wheel"));
+  return params;
+}
+
+// test_fusion_mode on wheels and icp_line, with their clients (which borrow the instances).
+struct Plugins {
+  plugin::PluginInstance fusion_instance =
+      registry().create(AVM_FAMILY_FUSION_MODE, "test_fusion_mode", wheel_mode(), {});
+  plugin::PluginInstance matcher_instance =
+      registry().create(AVM_FAMILY_MATCHER, "icp_line", {}, {});
+  sdk::FusionMode fusion = fusion_instance.client<sdk::FusionMode, avm_fusion_mode_table>();
+  sdk::Matcher matcher = matcher_instance.client<sdk::Matcher, avm_matcher_table>();
+};
+
 constexpr double kSpeed = 1.0;                                // [m/s] true, along odom x
 constexpr double kPredictedScale = 1.1;                       // the wheels' speed is 10 % high
 constexpr double kTrack = 1.6;                                // [m] test_fusion_mode's default
@@ -55,15 +71,9 @@ std::vector<avm_point> frame_points(double x_true) {
 }
 
 TEST(TrackerTest, ACorridorOfParallelLinesKeepsThePredictedAlongLineMotion) {
-  sdk::ParamSet fusion_params;
-  fusion_params.set("mode", sdk::ParamValue::Enum("wheel"));
-  const plugin::PluginInstance fusion_instance =
-      registry().create(AVM_FAMILY_FUSION_MODE, "test_fusion_mode", fusion_params, {});
-  const plugin::PluginInstance matcher_instance =
-      registry().create(AVM_FAMILY_MATCHER, "icp_line", {}, {});
-  const auto fusion = fusion_instance.client<sdk::FusionMode, avm_fusion_mode_table>();
-  const auto matcher = matcher_instance.client<sdk::Matcher, avm_matcher_table>();
-  Tracker tracker(TrackerOptions{}, &fusion, &matcher, Footprint{-7.0, 10.0, -7.0, 7.0});
+  const Plugins plugins;
+  const sdk::FusionMode& fusion = plugins.fusion;
+  Tracker tracker(TrackerOptions{}, &fusion, &plugins.matcher, Footprint{-7.0, 10.0, -7.0, 7.0});
 
   // Wheels at 50 Hz: rear left at 1.1 m/s, rear right 0.5 % faster (a false left turn).
   const double left = kSpeed * kPredictedScale, right = left * 1.005;
@@ -109,17 +119,11 @@ TEST(TrackerTest, TheGateInflatesTheCovarianceOfAMatchFarFromThePrediction) {
     bool matched;
   };
   const auto run = [](double gate, int shifted_frame, int64_t* gated) {
-    sdk::ParamSet fusion_params;
-    fusion_params.set("mode", sdk::ParamValue::Enum("wheel"));
-    const plugin::PluginInstance fusion_instance =
-        registry().create(AVM_FAMILY_FUSION_MODE, "test_fusion_mode", fusion_params, {});
-    const plugin::PluginInstance matcher_instance =
-        registry().create(AVM_FAMILY_MATCHER, "icp_line", {}, {});
-    const auto fusion = fusion_instance.client<sdk::FusionMode, avm_fusion_mode_table>();
-    const auto matcher = matcher_instance.client<sdk::Matcher, avm_matcher_table>();
+    const Plugins plugins;
+    const sdk::FusionMode& fusion = plugins.fusion;
     TrackerOptions options;
     options.match_gate = gate;
-    Tracker tracker(options, &fusion, &matcher, Footprint{-7.0, 10.0, -7.0, 7.0});
+    Tracker tracker(options, &fusion, &plugins.matcher, Footprint{-7.0, 10.0, -7.0, 7.0});
     std::vector<Row> rows;
     for (int k = 0; k <= 200; ++k) {  // 4 s, wheels at 50 Hz, frames at 10 Hz, true speed
       const int64_t stamp = static_cast<int64_t>(k) * 20'000'000;
