@@ -35,6 +35,7 @@ struct LoopClosure {
   std::int64_t keyframe_id = 0;
   std::int64_t keyframe_stamp_ns = 0;  // [ns], for reports
   std::int64_t submap_id = 0;
+  double score = 0.0;                  // the detector's match score, for reports
   // Estimated relative transform: keyframe (base_link at the keyframe) into the submap frame.
   Eigen::Isometry3d T_submap_kf = Eigen::Isometry3d::Identity();
   // Whether the detector accepted (and the back-end used) the loop. Rejected candidates are

@@ -18,6 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
+constexpr double kPi = 3.14159265358979323846;
+
 Eigen::Isometry3d planar(double x, double y, double yaw) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -56,6 +58,7 @@ std::vector<LoopClosure> read_loop_report(const fs::path& path,
       loop.keyframe_id = std::stoll(fields[0]);
       loop.submap_id = std::stoll(fields[2]);
       loop.accepted = std::stoi(fields[3]) != 0;
+      loop.score = std::stod(fields[8]);
       loop.T_submap_kf = planar(std::stod(fields[9]), std::stod(fields[10]), std::stod(fields[11]));
     } catch (const std::exception&) {
       throw std::runtime_error(where + "not a loop candidate row");
@@ -136,6 +139,7 @@ RunLoopEvaluation evaluate_run_loops(const RunFiles& files,
       fs::exists(report) ? read_loop_report(report, stamp_of) : std::vector<LoopClosure>{};
   out.candidates = loops.size();
   out.truth = evaluate_loops(loops, ground_truth, opportunity_ids, truth_options);
+  out.loops = loops;
   return out;
 }
 
@@ -147,6 +151,25 @@ std::string to_string(const RunLoopEvaluation& e) {
     << t.opportunities << " revisiting keyframes); " << t.true_rejected
     << " true candidates rejected; " << e.candidates << " candidates";
   return s.str();
+}
+
+void write_loop_verdicts(const RunLoopEvaluation& e, const fs::path& file) {
+  std::ofstream out(file);
+  out << "# every candidate of loops.csv against the ground truth (docs/evaluation.md)\n"
+      << "keyframe,stamp,submap,accepted,score,translation_error_m,yaw_error_deg,true\n";
+  char row[160];
+  for (std::size_t k = 0; k < e.loops.size(); ++k) {
+    const LoopClosure& l = e.loops[k];
+    const LoopVerdict& v = e.truth.verdicts.at(k);
+    std::snprintf(row, sizeof(row), "%lld,%lld.%09lld,%lld,%d,%.4f,%.4f,%.3f,%d\n",
+                  static_cast<long long>(l.keyframe_id),
+                  static_cast<long long>(l.keyframe_stamp_ns / 1000000000),
+                  static_cast<long long>(l.keyframe_stamp_ns % 1000000000),
+                  static_cast<long long>(l.submap_id), l.accepted ? 1 : 0, l.score,
+                  v.translation_error_m, v.yaw_error_rad * 180.0 / kPi, v.is_true ? 1 : 0);
+    out << row;
+  }
+  if (!out) throw std::runtime_error(file.string() + ": cannot write");
 }
 
 }  // namespace avm::eval

@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "framework/eval/loop_truth.h"
 #include "framework/eval/run_files.h"
@@ -31,6 +32,7 @@ struct LoopOpportunityOptions {
 struct RunLoopEvaluation {
   std::size_t candidates = 0;  // rows of loops.csv with a submap
   std::size_t keyframes = 0;
+  std::vector<LoopClosure> loops;  // the candidates, in loops.csv's order; truth.verdicts matches
   LoopTruthResult truth;
   LoopTruthOptions truth_options;
   LoopOpportunityOptions opportunity_options;
@@ -45,5 +47,10 @@ RunLoopEvaluation evaluate_run_loops(const RunFiles& files,
 // "12 accepted, 12 true (precision 1.000); recall 0.520 (26 of 50 revisiting keyframes); 3
 // true candidates rejected; 40 candidates", with "n/a" for an undefined ratio.
 std::string to_string(const RunLoopEvaluation& evaluation);
+
+// Writes one row per candidate: keyframe,stamp,submap,accepted,score,translation_error_m,
+// yaw_error_deg,true (docs/evaluation.md). Throws std::runtime_error naming the file when it
+// cannot be written.
+void write_loop_verdicts(const RunLoopEvaluation& evaluation, const std::filesystem::path& file);
 
 }  // namespace avm::eval

@@ -135,6 +135,21 @@ TEST_F(RunLoopsTest, JudgesEachRowAgainstTheSubmapOrigin) {
   EXPECT_EQ(e.truth.recalled_keyframes, 1U);
   EXPECT_NEAR(e.truth.recall, 1.0 / static_cast<double>(e.truth.opportunities), 1e-12);
   EXPECT_THAT(to_string(e), ::testing::StartsWith("2 accepted, 1 true (precision 0.500); recall "));
+
+  // loop_verdicts.csv: one row per candidate, in loops.csv's order, with the score and errors.
+  write_loop_verdicts(e, dir_ / "loop_verdicts.csv");
+  std::ifstream in(dir_ / "loop_verdicts.csv");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] != '#') lines.push_back(line);
+  }
+  ASSERT_EQ(lines.size(), 4U);
+  EXPECT_EQ(lines[0], "keyframe,stamp,submap,accepted,score,translation_error_m,yaw_error_deg,true");
+  EXPECT_THAT(lines[1], ::testing::StartsWith("100,"));
+  EXPECT_THAT(lines[1], ::testing::EndsWith(",3,1,0.8000,0.0000,0.000,1"));
+  EXPECT_THAT(lines[2], ::testing::EndsWith(",3,1,0.8000,0.5000,0.000,0"));
+  EXPECT_THAT(lines[3], ::testing::EndsWith(",3,0,0.8000,0.0000,0.000,1"));
+  EXPECT_THROW(write_loop_verdicts(e, dir_ / "no_such_folder" / "v.csv"), std::runtime_error);
 }
 
 TEST_F(RunLoopsTest, NamesTheFileAndLineOfABadRow) {
