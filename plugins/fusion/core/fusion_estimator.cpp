@@ -52,6 +52,9 @@ const OptionField kFields[] = {
      "fusion weight of the IMU: the gyro process noise is sigma^2/w1"},
     {"w2", &FusionOptions::w2, kEkfParams, "", 1e-6, 1e6,
      "fusion weight of the wheels: the wheel measurement noise is sigma^2/w2"},
+    {"wheel_scale_stddev", &FusionOptions::wheel_scale_stddev, kEkfParams, "", 0.0, 0.2,
+     "prior standard deviation of each rear wheel's scale error (estimated; simulator: "
+     "wheel_radius_error); 0 fixes the scales at the rig's radii"},
     {"speed_random_walk", &FusionOptions::speed_random_walk, kSpeedParams, "m/s/sqrt(s)", 1e-4,
      100.0, "process noise of the EKF's speed (acceleration power spectral density, square root)"},
 };

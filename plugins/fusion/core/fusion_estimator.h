@@ -60,6 +60,7 @@ struct FusionOptions {
   double w1 = 1.0;                 // fusion weight of the IMU: process noise σ²/w1
   double w2 = 1.0;                 // fusion weight of the wheels: measurement noise σ²/w2
   double speed_random_walk = 1.5;  // [m/s/√s] speed process noise (acceleration PSD)
+  double wheel_scale_stddev = 0.005;  // prior σ of each rear wheel's relative scale error
 };
 
 // Parameter groups: each mode declares only the parameters it reads.
@@ -68,7 +69,7 @@ enum : uint32_t {
   kWheelParams = 1u << 1,       // slip_noise_stddev, wheel_stopped_s, slip_*
   kGyroParams = 1u << 2,        // gyro_noise_density, gyro_random_walk, gyro_initial_bias_stddev
   kStandstillParams = 1u << 3,  // gravity, standstill_*, init_*
-  kEkfParams = 1u << 4,         // w1, w2
+  kEkfParams = 1u << 4,         // w1, w2, wheel_scale_stddev
   kSpeedParams = 1u << 5,       // speed_random_walk
 };
 // The parameters of FusionOptions as ParamSpecs (names = field names, defaults =

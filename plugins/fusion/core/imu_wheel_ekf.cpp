@@ -9,7 +9,7 @@
 namespace avm::fusion {
 namespace {
 
-// The covariance algebra runs on dynamic-size matrices: at 10-12 states the fixed-size
+// The covariance algebra runs on dynamic-size matrices: at 12-14 states the fixed-size
 // products cost a clean build ~30 s of compilation in this one file, for no measurable speed.
 using Dynamic = Eigen::MatrixXd;
 
@@ -23,6 +23,7 @@ ImuWheelEkf::ImuWheelEkf(const EkfNoise* noise, const RearWheelModel* wheels, do
     : noise_(noise), wheels_(wheels) {
   P_(kV, kV) = speed_stddev * speed_stddev;
   P_(kB, kB) = bias_stddev * bias_stddev;
+  P_(kEL, kEL) = P_(kER, kER) = noise->wheel_scale_stddev * noise->wheel_scale_stddev;
 }
 
 void ImuWheelEkf::propagate(double dt, double mean_rate, double period_s) {
@@ -130,19 +131,27 @@ void ImuWheelEkf::wheel_update(const RearWheelRecord& r) {
   Pa.topLeftCorner<kN, kN>() = P_;
   Pa(kN, kN) = fl ? wheels_->quantization_variance_left() / noise_->w2 : 0.0;
   Pa(kN + 1, kN + 1) = fr ? wheels_->quantization_variance_right() / noise_->w2 : 0.0;
-  // Per-wheel distances d = H_d·s: d_L = D − t·Φ/2 − f_L·(q_L' − q_L).
+  // Per-wheel distances h(s): d_L = (1 + e_L)·(D − t·Φ/2) − f_L·(q_L' − q_L), and their
+  // Jacobian H_d.
+  const double arc_left = xa[kD] - 0.5 * t * xa[kPhi], arc_right = xa[kD] + 0.5 * t * xa[kPhi];
+  const double scale_left = 1.0 + xa[kEL], scale_right = 1.0 + xa[kER];
+  Eigen::Vector2d h(scale_left * arc_left, scale_right * arc_right);
   Eigen::Matrix<double, 2, kA> Hd = Eigen::Matrix<double, 2, kA>::Zero();
-  Hd(0, kD) = 1.0;
-  Hd(0, kPhi) = -0.5 * t;
-  Hd(1, kD) = 1.0;
-  Hd(1, kPhi) = 0.5 * t;
+  Hd(0, kD) = scale_left;
+  Hd(0, kPhi) = -0.5 * t * scale_left;
+  Hd(0, kEL) = arc_left;
+  Hd(1, kD) = scale_right;
+  Hd(1, kPhi) = 0.5 * t * scale_right;
+  Hd(1, kER) = arc_right;
   if (fl) {
     Hd(0, kQL) = 1.0;
     Hd(0, kN) = -1.0;
+    h[0] += xa[kQL] - xa[kN];
   }
   if (fr) {
     Hd(1, kQR) = 1.0;
     Hd(1, kN + 1) = -1.0;
+    h[1] += xa[kQR] - xa[kN + 1];
   }
   const double s2 = wheels_->slip_noise_stddev * wheels_->slip_noise_stddev;
   Eigen::Matrix2d Rd = Eigen::Matrix2d::Zero();
@@ -154,7 +163,7 @@ void ImuWheelEkf::wheel_update(const RearWheelRecord& r) {
   const Eigen::Vector2d z = T * Eigen::Vector2d(dL, dR);
   const Eigen::Matrix<double, 2, kA> H = T * Hd;
   const Eigen::Matrix2d R = T * Rd * T.transpose();
-  const Eigen::Vector2d innovation = z - H * xa;
+  const Eigen::Vector2d innovation = z - T * h;
   const Eigen::Matrix2d S = sandwich(H, Pa) + R;
   const Dynamic K = Dynamic(Pa) * Dynamic(H.transpose()) * Dynamic(S.inverse());
   xa += K * innovation;

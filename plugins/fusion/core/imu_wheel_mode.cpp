@@ -27,6 +27,7 @@ ImuWheelMode::ImuWheelMode(const FusionOptions& options, const sdk::Rig* rig)
   noise_.speed_random_walk = options.speed_random_walk;
   noise_.w1 = options.w1;
   noise_.w2 = options.w2;
+  noise_.wheel_scale_stddev = options.wheel_scale_stddev;
 }
 
 void ImuWheelMode::start_if_needed(int64_t stamp_ns) {
@@ -70,6 +71,8 @@ void ImuWheelMode::add_wheels(const avm_wheel_sample& sample) {
   while (recent_.size() > 2 && recent_[1].stamp_ns <= e.stamp_ns - slip_.window_ns()) {
     recent_.pop_front();
   }
+  // The rig's nominal scales, not the estimated ones: a spinning wheel must not be learnt as a
+  // scale error, and arrival order must not change the decision (a correction moves the scales).
   const double bias = replay_.started() ? replay_.current().mean()[ImuWheelEkf::kB] : 0.0;
   slipping_ = slip_.slipping(recent_, model_.track_m, model_.metres_per_tick_left,
                              model_.metres_per_tick_right, bias);

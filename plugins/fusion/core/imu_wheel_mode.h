@@ -5,8 +5,10 @@
 // wheel samples (sensor_replay.h). Required sensors: IMU | WHEELS.
 //   - odom is base_link at the first sample; the filter starts there with the pose exact, the
 //     speed 0 ± 1 m/s and the bias 0 ± gyro_initial_bias_stddev (the drive's initial standstill
-//     then pins both: the wheels measure zero speed and yaw rate exactly).
-//   - SLIP: the wheel yaw rate over slip_window_s disagrees with the bias-corrected gyro's by
+//     then pins both: the wheels measure zero speed and yaw rate exactly), and each rear wheel's
+//     scale error 0 ± wheel_scale_stddev (the gyro then measures their difference while moving).
+//   - SLIP: the wheel yaw rate (nominal scales) over slip_window_s disagrees with the
+//     bias-corrected gyro's by
 //     more than slip_gate_radps; such wheel records are not used (the next used one measures the
 //     whole span). STANDSTILL: both rear wheels' ticks unchanged for wheel_stopped_s.
 //   - predict(t): the filter advanced to t (the last gyro rate held past the newest sample).

@@ -222,6 +222,37 @@ TEST(FusionModes, ImuWheelLearnsTheBiasAtStandstill) {
   EXPECT_TRUE(ekf.state().flags & AVM_FUSION_STANDSTILL);
 }
 
+// The simulator's rear wheels have radius errors of 0.5 % (wheel_radius_error): here the right
+// wheel reads 0.5 % long, a false yaw rate of 0.005·v/t_r (6 mrad/s at 2–3 m/s), under the
+// slip gate. After the standstill has pinned the gyro bias, the EKF learns the scales from the
+// gyro while the speed varies; with the scales fixed (wheel_scale_stddev 0, the old filter) the
+// wheels' false yaw rate pulls the bias estimate and the heading drifts.
+TEST(FusionModes, ImuWheelLearnsTheRearWheelScaleErrorFromTheGyro) {
+  const sdk::Rig rig = sim_rig();
+  FusionOptions fixed;
+  fixed.wheel_scale_stddev = 0.0;
+  ImuWheelMode learning(FusionOptions{}, &rig), old(fixed, &rig);
+  Feed feed;
+  feed.gyro_bias_z = 0.005;
+  feed.right_wheel_scale = 1.005;
+  const MotionFn motion = [](double t) {
+    return t < 3.0 ? Eigen::Vector2d(0, 0)
+                   : Eigen::Vector2d(2.5 + std::sin(0.3 * t), 0.15 * std::sin(0.1 * t));
+  };
+  const Pose2 truth = drive({&learning, &old}, 120.0, motion, feed);
+  const auto yaw_error = [&](FusionEstimator& m) {
+    return std::abs(wrap_angle(from_avm_pose(m.predict(120'000'000'000).pose, "t").yaw -
+                               truth.yaw));
+  };
+  // Measured (build/release/tests/fusion_modes_test, noise-free feed): yaw error 0.0040 rad
+  // learning, 0.748 rad with the scales fixed (its bias estimate pulled to -0.0018 rad/s);
+  // position error 0.278 m after about 300 m; bias 0.005042 rad/s.
+  EXPECT_LT(yaw_error(learning), 0.006);
+  EXPECT_GT(yaw_error(old), 0.3);
+  EXPECT_NEAR(learning.state().gyro_bias[2], 0.005, 1e-4);
+  expect_pose_near(learning, 120'000'000'000, truth, 0.4, 0.006);
+}
+
 TEST(FusionModes, SlipIsFlaggedWhenWheelAndGyroYawRatesDisagree) {
   const sdk::Rig rig = sim_rig();
   {
