@@ -67,6 +67,7 @@ frontend:                  # the perception chain (docs/frontend.md)
     min_match_points: 30     # fewer points (after the voxel filter): the prediction stands
     voxel_m: 0.1             # [m] per-class voxel filter of frame and local map; 0 = off
     match_gate: 300          # d² of a match from the prediction beyond which it is down-weighted; 0 = off
+    match_covariance_scale: 30  # factor on the matcher's covariance (frame-to-map calibration)
   extraction:              # semantic points from the labelled BEV (paper Eq. 3, 4)
     pixel_stride: 2        # [px] every n-th BEV pixel in u and v
     max_points: 20000      # per frame; thinned evenly beyond it

@@ -66,7 +66,7 @@ bool operator==(const KeyframeOptions& a, const KeyframeOptions& b) {
 bool operator==(const TrackingOptions& a, const TrackingOptions& b) {
   return a.local_map_keyframes == b.local_map_keyframes &&
          a.min_match_points == b.min_match_points && a.voxel_m == b.voxel_m &&
-         a.match_gate == b.match_gate;
+         a.match_gate == b.match_gate && a.match_covariance_scale == b.match_covariance_scale;
 }
 
 bool operator==(const ExtractionOptions& a, const ExtractionOptions& b) {

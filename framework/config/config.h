@@ -68,6 +68,7 @@ struct TrackingOptions {
   double voxel_m = 0.1;          // per-class voxel filter of frame and local map [m]; 0 = off
   double match_gate = 300.0;     // squared Mahalanobis distance beyond which a match is
                                  // down-weighted (tracker.h); 0 = off
+  double match_covariance_scale = 30.0;  // factor on the matcher's covariance (tracker.h)
 };
 
 struct ExtractionOptions {

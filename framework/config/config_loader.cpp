@@ -115,6 +115,7 @@ Config config_of(const DocNode& e) {
   c.frontend.tracking.min_match_points = static_cast<int>(int_at(tr, "min_match_points"));
   c.frontend.tracking.voxel_m = double_at(tr, "voxel_m");
   c.frontend.tracking.match_gate = double_at(tr, "match_gate");
+  c.frontend.tracking.match_covariance_scale = double_at(tr, "match_covariance_scale");
   const DocNode& ex = map_at(fe, "extraction");
   c.frontend.extraction.pixel_stride = static_cast<int>(int_at(ex, "pixel_stride"));
   c.frontend.extraction.max_points = static_cast<int>(int_at(ex, "max_points"));

@@ -135,7 +135,13 @@ Field build() {
                                                   "squared Mahalanobis distance of a match from "
                                                   "the prediction beyond which its covariance "
                                                   "is inflated by d²/gate; 0 = off")
-                                    .range(0.0, 1e12))}),
+                                    .range(0.0, 1e12)),
+                    value_field(ParamSpec::Double("match_covariance_scale",
+                                                  tr.match_covariance_scale, "",
+                                                  "factor on the matcher's covariance before "
+                                                  "the gate, the correction and the keyframe "
+                                                  "edge (frame-to-map calibration)")
+                                    .range(1e-3, 1e6))}),
                section_field("extraction", "semantic points from the labelled BEV (paper Eq. 3, 4)",
                              {value_field(ParamSpec::Int("pixel_stride", ex.pixel_stride, "px",
                                                          "use every n-th BEV pixel in u and v")

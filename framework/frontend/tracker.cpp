@@ -22,15 +22,6 @@ Eigen::Isometry3d predicted(const sdk::FusionMode& fusion, int64_t stamp_ns,
 }
 
 // The planar (x, y, yaw) block of a right-perturbation covariance.
-Eigen::Matrix3d planar_block(const avm_covariance& c) {
-  constexpr int kIndex[3] = {0, 1, 5};
-  Eigen::Matrix3d m;
-  for (int r = 0; r < 3; ++r) {
-    for (int k = 0; k < 3; ++k) m(r, k) = c.m[kIndex[r] * 6 + kIndex[k]];
-  }
-  return m;
-}
-
 // d² of `measured` from `guess` (see tracker.h); nullopt when S is not positive definite.
 std::optional<double> mahalanobis2(const Eigen::Isometry3d& guess, const avm_covariance& P,
                                    const Eigen::Isometry3d& measured, const avm_covariance& R) {
@@ -41,7 +32,7 @@ std::optional<double> mahalanobis2(const Eigen::Isometry3d& guess, const avm_cov
   const double a = std::abs(yaw) < 1e-9 ? 1.0 : half * std::cos(half) / std::sin(half);
   const Eigen::Vector3d delta(a * d.translation().x() + half * d.translation().y(),
                               -half * d.translation().x() + a * d.translation().y(), yaw);
-  const Eigen::Matrix3d S = planar_block(P) + planar_block(R);
+  const Eigen::Matrix3d S = rig::planar_covariance(P) + rig::planar_covariance(R);
   const Eigen::LLT<Eigen::Matrix3d> llt(S);
   if (llt.info() != Eigen::Success || !delta.allFinite()) return std::nullopt;
   return delta.dot(llt.solve(delta));
@@ -110,6 +101,9 @@ std::vector<std::string> validate(const TrackerOptions& o) {
   if (!(o.match_gate >= 0.0)) {
     problems.push_back("frontend.tracking.match_gate: expected ≥ 0 (0 = off)");
   }
+  if (!(o.match_covariance_scale > 0.0 && std::isfinite(o.match_covariance_scale))) {
+    problems.push_back("frontend.tracking.match_covariance_scale: expected a finite number > 0");
+  }
   return problems;
 }
 
@@ -148,6 +142,7 @@ const TrackedFrame& Tracker::track(int64_t stamp_ns, const avm_point_cloud_view&
         matcher_->match_target(avm_point_cloud_view{stamp_ns, source_.data(), source_.size()},
                                rig::to_avm_pose(frame.guess));
     ++stats_.attempted;
+    for (double& v : frame.match.covariance.m) v *= options_.match_covariance_scale;
     if (frame.match.converged != 0) {
       frame.matched = true;
       frame.T_odom_base = planar_part(rig::from_avm_pose(frame.match.T_target_source));

@@ -17,6 +17,13 @@
 // guess along the degenerate direction inside the matcher, so the along-line motion is the
 // prediction's. Keyframes come from the keyframe filter (keyframe_filter.h).
 //
+// Calibration: the matcher's covariance is multiplied by match_covariance_scale (κ_t, 30)
+// before anything uses it. A matcher's covariance is calibrated against an exact target
+// (docs/frontend.md: icp_line's NEES 3.08 for 3 dof); the local map is itself built from
+// tracked, noisy frames, so frame-to-map matches scatter far more. κ_t = 30 puts the median d²
+// (below) of the 1 km drives' matches at 2.7–5.2 against the imu_wheel prediction, where a
+// consistent 3-dof estimate gives 2.37.
+//
 // Gating: a converged match is compared with the prediction before it corrects the fusion
 // mode. With δ = Log(guess⁻¹ · T_match) over (x, y, yaw) and S = P_guess + R_match (both right
 // perturbations, planar blocks), d² = δᵀ S⁻¹ δ. When d² > match_gate, R_match is multiplied by
@@ -24,9 +31,8 @@
 // estimate by no more than a match at the gate would (a robust, Huber-like update): a wrong
 // local minimum of the matcher (an aisle of look-alike lines) pulls the pose by millimetres
 // instead of metres. Along a degenerate direction R_match is huge, so δ there costs nothing.
-// The gate is loose by default because both covariances are optimistic: on the 1 km drives the
-// median d² of converged matches is about 34, where a consistent 3-dof estimate would give 2.4
-// (docs/frontend.md).
+// The gate (300, set before κ_t existed, when the median d² was about 34) now only catches
+// gross failures such as a wrong local minimum metres away (docs/frontend.md).
 //
 // The frame's points and the local map are voxel-filtered per class (voxel_filter below) before
 // matching, so the matcher's cost does not grow with the BEV resolution.
@@ -55,6 +61,7 @@ struct TrackerOptions {
   int min_match_points = 30;     // fewer semantic points in a frame: the guess stands
   double voxel_m = 0.1;          // [m] per-class voxel filter of the frame and the local map
   double match_gate = 300.0;     // d² beyond which a match's covariance is inflated; 0 = off
+  double match_covariance_scale = 30.0;  // κ_t: factor on the matcher's covariance, > 0
 };
 
 std::vector<std::string> validate(const TrackerOptions& options);

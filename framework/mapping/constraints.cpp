@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "framework/rig/sdk_rig.h"
+
 namespace avm::mapping {
 
 void throw_if_invalid(const std::vector<std::string>& problems) {
@@ -41,17 +43,6 @@ Eigen::Isometry3d isometry_of(const Pose2d& T) {
   return out;
 }
 
-Eigen::Matrix3d planar_covariance(const avm_covariance& covariance) {
-  constexpr int kIndex[3] = {0, 1, 5};  // x, y, rz of (x, y, z, rx, ry, rz)
-  Eigen::Matrix3d out;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) {
-      out(r, c) = covariance.m[kIndex[r] * 6 + kIndex[c]];
-    }
-  }
-  return out;
-}
-
 Eigen::Matrix3d information_of(const Eigen::Matrix3d& covariance) {
   if (!covariance.allFinite()) {
     throw std::invalid_argument("covariance has a non-finite entry");
@@ -84,7 +75,7 @@ std::optional<RelativeConstraint> kinematic_constraint(const avm_preintegration&
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = q.normalized().toRotationMatrix();
   T.translation() = Eigen::Vector3d(p.translation[0], p.translation[1], p.translation[2]);
-  Eigen::Matrix3d covariance = planar_covariance(preintegration.covariance);
+  Eigen::Matrix3d covariance = rig::planar_covariance(preintegration.covariance);
   // An unobserved part's variance is not to be used (abi.h): decouple it and weigh it by
   // kUnobservedInformation instead.
   for (int i = 0; i < 3; ++i) {

@@ -67,9 +67,6 @@ Eigen::Isometry3d isometry_of(const Pose2d& T);
 void append_transformed(const std::vector<avm_point>& points, const Pose2d& T,
                         std::vector<avm_point>* out);
 
-// The (x, y, rz) block of a 6×6 row-major covariance.
-Eigen::Matrix3d planar_covariance(const avm_covariance& covariance);
-
 // (Σ + diag(kMinSigmaM², kMinSigmaM², kMinSigmaRad²))⁻¹, symmetrized. Throws
 // std::invalid_argument when Σ has a non-finite entry or is not positive semi-definite.
 Eigen::Matrix3d information_of(const Eigen::Matrix3d& covariance);

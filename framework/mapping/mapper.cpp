@@ -94,7 +94,7 @@ void Mapper::detect_loops(const MappingKeyframe& keyframe) {
     loop.keyframe_id = row.keyframe_id;
     loop.submap_id = row.submap_id;
     loop.T_submap_keyframe = planar_pose(rig::from_avm_pose(row.T_submap_keyframe));
-    loop.information = information_of(planar_covariance(row.covariance));
+    loop.information = information_of(rig::planar_covariance(row.covariance));
     global_.add_loop(loop);
     accepted = true;
   }

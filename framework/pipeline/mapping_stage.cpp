@@ -31,10 +31,10 @@ const Eigen::Matrix3d kFallbackCovariance =
 // well-conditioned.
 constexpr double kMaxTrackingVariance = 1e4;
 
-// The match's covariance multiplied by the tracker's gate factor (tracker.h), each eigenvalue
-// capped at kMaxTrackingVariance.
+// The match's covariance (already scaled by the tracker's match_covariance_scale) multiplied by
+// its gate factor (tracker.h), each eigenvalue capped at kMaxTrackingVariance: an unmeasured
+// direction's 10⁴ times either factor would make the edge's information too weak to be valid.
 Eigen::Matrix3d gated_covariance(const Eigen::Matrix3d& covariance, double inflation) {
-  if (inflation == 1.0) return covariance;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(0.5 *
                                                              (covariance + covariance.transpose()));
   const Eigen::Vector3d values =
@@ -166,7 +166,7 @@ std::optional<mapping::RelativeConstraint> MappingStage::kinematic(int64_t from_
   }
   try {
     const avm_preintegration p = fusion_->preintegrate(from_ns, to_ns);
-    *covariance = mapping::planar_covariance(p.covariance);
+    *covariance = rig::planar_covariance(p.covariance);
     return mapping::kinematic_constraint(p);
   } catch (const sdk::Error& e) {
     if (e.status() != AVM_ERROR_UNSUPPORTED) {
@@ -198,7 +198,7 @@ void MappingStage::on_keyframe(const frontend::TrackedFrame& frame,
     Eigen::Matrix3d predicted = kFallbackCovariance;
     kf.kinematic = kinematic(previous_->stamp_ns, keyframe.stamp_ns, &predicted);
     const Eigen::Matrix3d tracked =
-        frame.matched ? gated_covariance(mapping::planar_covariance(frame.match.covariance),
+        frame.matched ? gated_covariance(rig::planar_covariance(frame.match.covariance),
                                          frame.match_inflation)
                       : predicted;
     try {

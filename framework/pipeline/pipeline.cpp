@@ -411,6 +411,7 @@ frontend::TrackerOptions tracker_options(const config::FrontendOptions& f) {
   o.min_match_points = f.tracking.min_match_points;
   o.voxel_m = f.tracking.voxel_m;
   o.match_gate = f.tracking.match_gate;
+  o.match_covariance_scale = f.tracking.match_covariance_scale;
   return o;
 }
 

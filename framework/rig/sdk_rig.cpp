@@ -18,6 +18,15 @@ Eigen::Isometry3d from_avm_pose(const avm_pose& pose) {
   return T;
 }
 
+Eigen::Matrix3d planar_covariance(const avm_covariance& covariance) {
+  constexpr int kIndex[3] = {0, 1, 5};
+  Eigen::Matrix3d out;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) out(r, c) = covariance.m[kIndex[r] * 6 + kIndex[c]];
+  }
+  return out;
+}
+
 sdk::Rig to_sdk_rig(const Rig& rig) {
   sdk::Rig out;
   out.name = rig.name;

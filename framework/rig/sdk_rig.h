@@ -6,6 +6,7 @@
 #ifndef AVM_FRAMEWORK_RIG_SDK_RIG_H_
 #define AVM_FRAMEWORK_RIG_SDK_RIG_H_
 
+#include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include "avm/sdk/rig.h"
@@ -17,6 +18,9 @@ avm_pose to_avm_pose(const Eigen::Isometry3d& T);
 // The inverse of to_avm_pose; the quaternion is normalized.
 Eigen::Isometry3d from_avm_pose(const avm_pose& pose);
 sdk::Rig to_sdk_rig(const Rig& rig);
+
+// The (x, y, rz) block of an SDK 6×6 row-major covariance (x, y, z, rx, ry, rz).
+Eigen::Matrix3d planar_covariance(const avm_covariance& covariance);
 
 }  // namespace avm::rig
 

@@ -113,16 +113,18 @@ TEST(TrackerTest, ACorridorOfParallelLinesKeepsThePredictedAlongLineMotion) {
 // about a centimetre, so its d² from the prediction is far beyond the gate and its covariance is
 // inflated by exactly d² / match_gate; with the gate off nothing is inflated. (test_fusion_mode
 // resets to every correction, so the poses, and with them every d², are the same both ways.)
+// match_covariance_scale is 1 here except in the last part, which checks what it scales.
 TEST(TrackerTest, TheGateInflatesTheCovarianceOfAMatchFarFromThePrediction) {
   struct Row {
-    double d2, inflation;
+    double d2, inflation, variance_x;
     bool matched;
   };
-  const auto run = [](double gate, int shifted_frame, int64_t* gated) {
+  const auto run = [](double gate, int shifted_frame, int64_t* gated, double scale = 1.0) {
     const Plugins plugins;
     const sdk::FusionMode& fusion = plugins.fusion;
     TrackerOptions options;
     options.match_gate = gate;
+    options.match_covariance_scale = scale;
     Tracker tracker(options, &fusion, &plugins.matcher, Footprint{-7.0, 10.0, -7.0, 7.0});
     std::vector<Row> rows;
     for (int k = 0; k <= 200; ++k) {  // 4 s, wheels at 50 Hz, frames at 10 Hz, true speed
@@ -135,7 +137,7 @@ TEST(TrackerTest, TheGateInflatesTheCovarianceOfAMatchFarFromThePrediction) {
         for (avm_point& p : pts) p.y += 0.5f;
       }
       const TrackedFrame& t = tracker.track(stamp, {stamp, pts.data(), pts.size()});
-      rows.push_back({t.mahalanobis2, t.match_inflation, t.matched});
+      rows.push_back({t.mahalanobis2, t.match_inflation, t.match.covariance.m[0], t.matched});
     }
     *gated = tracker.stats().gated;
     return rows;
@@ -159,6 +161,19 @@ TEST(TrackerTest, TheGateInflatesTheCovarianceOfAMatchFarFromThePrediction) {
     inflated += on[i].inflation > 1.0 ? 1 : 0;
   }
   EXPECT_EQ(inflated, gated_on);
+
+  // match_covariance_scale multiplies the matcher's covariance before the gate sees it, so the
+  // shifted frame's d² falls (to 1448 from 1726 measured: here the test mode's prediction
+  // covariance, not the match's, dominates S).
+  int64_t gated_scaled = 0;
+  const std::vector<Row> scaled = run(300.0, kShifted, &gated_scaled, 30.0);
+  ASSERT_EQ(scaled.size(), on.size());
+  for (size_t i = 0; i < on.size(); ++i) {
+    if (on[i].matched) {
+      EXPECT_NEAR(scaled[i].variance_x, 30.0 * on[i].variance_x, 1e-9 * on[i].variance_x);
+    }
+  }
+  EXPECT_LT(scaled[kRow].d2, 0.95 * on[kRow].d2);
 }
 
 }  // namespace

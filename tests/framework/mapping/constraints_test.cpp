@@ -7,13 +7,15 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "framework/rig/sdk_rig.h"
+
 namespace avm::mapping {
 namespace {
 
 TEST(Constraints, PlanarCovarianceTakesTheXYRzBlock) {
   avm_covariance c{};
   for (int i = 0; i < 36; ++i) c.m[i] = i;
-  const Eigen::Matrix3d p = planar_covariance(c);
+  const Eigen::Matrix3d p = rig::planar_covariance(c);
   EXPECT_EQ(p(0, 0), 0);
   EXPECT_EQ(p(0, 1), 1);
   EXPECT_EQ(p(0, 2), 5);
