@@ -3,6 +3,7 @@
 #include "framework/frontend/tracker.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -22,6 +23,27 @@ Eigen::Isometry3d predicted(const sdk::FusionMode& fusion, int64_t stamp_ns,
 }
 
 // The planar (x, y, yaw) block of a right-perturbation covariance.
+// The planar covariance's measured directions (variance < kUnmeasuredMatchVariance) times
+// `scale`, capped there; an unmeasured direction (a degenerate aisle) stays as the matcher
+// reported it, as does every non-planar entry.
+void scale_measured(double scale, avm_covariance* covariance) {
+  if (scale == 1.0) return;
+  const Eigen::Matrix3d planar = rig::planar_covariance(*covariance);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(0.5 * (planar + planar.transpose()));
+  Eigen::Vector3d values = eigen.eigenvalues();
+  for (int i = 0; i < 3; ++i) {
+    if (values[i] < kUnmeasuredMatchVariance) {
+      values[i] = std::min(scale * values[i], kUnmeasuredMatchVariance);
+    }
+  }
+  const Eigen::Matrix3d scaled =
+      eigen.eigenvectors() * values.asDiagonal() * eigen.eigenvectors().transpose();
+  constexpr int kIndex[3] = {0, 1, 5};
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) covariance->m[kIndex[r] * 6 + kIndex[c]] = scaled(r, c);
+  }
+}
+
 // d² of `measured` from `guess` (see tracker.h); nullopt when S is not positive definite.
 std::optional<double> mahalanobis2(const Eigen::Isometry3d& guess, const avm_covariance& P,
                                    const Eigen::Isometry3d& measured, const avm_covariance& R) {
@@ -142,7 +164,7 @@ const TrackedFrame& Tracker::track(int64_t stamp_ns, const avm_point_cloud_view&
         matcher_->match_target(avm_point_cloud_view{stamp_ns, source_.data(), source_.size()},
                                rig::to_avm_pose(frame.guess));
     ++stats_.attempted;
-    for (double& v : frame.match.covariance.m) v *= options_.match_covariance_scale;
+    scale_measured(options_.match_covariance_scale, &frame.match.covariance);
     if (frame.match.converged != 0) {
       frame.matched = true;
       frame.T_odom_base = planar_part(rig::from_avm_pose(frame.match.T_target_source));

@@ -18,10 +18,11 @@
 // prediction's. Keyframes come from the keyframe filter (keyframe_filter.h).
 //
 // Calibration: the matcher's covariance is multiplied by match_covariance_scale (κ_t, 30)
-// before anything uses it. A matcher's covariance is calibrated against an exact target
+// before anything uses it, in its measured directions (eigenvalues below
+// kUnmeasuredMatchVariance; the products capped there). A matcher's covariance is calibrated against an exact target
 // (docs/frontend.md: icp_line's NEES 3.08 for 3 dof); the local map is itself built from
 // tracked, noisy frames, so frame-to-map matches scatter far more. κ_t = 30 puts the median d²
-// (below) of the 1 km drives' matches at 2.7–5.2 against the imu_wheel prediction, where a
+// (below) of the 1 km drives' matches at 2.2–3.0 against the imu_wheel prediction, where a
 // consistent 3-dof estimate gives 2.37.
 //
 // Gating: a converged match is compared with the prediction before it corrects the fusion
@@ -54,6 +55,10 @@
 #include "framework/frontend/keyframe_filter.h"
 
 namespace avm::frontend {
+
+// A match variance this large marks a direction the matcher did not measure (icp_line's value
+// for a degenerate one): match_covariance_scale leaves it, and a tracking edge caps at it.
+inline constexpr double kUnmeasuredMatchVariance = 1e4;
 
 struct TrackerOptions {
   KeyframeFilterOptions keyframe;

@@ -26,19 +26,16 @@ using mapping::Pose2d;
 const Eigen::Matrix3d kFallbackCovariance =
     Eigen::Vector3d(0.01, 0.01, std::pow(M_PI / 180.0, 2)).asDiagonal();
 
-// The largest variance a tracking edge takes from a gated match: the matcher's own for an
-// unmeasured direction (semantic_icp.h), so that inflating it keeps the edge's information
-// well-conditioned.
-constexpr double kMaxTrackingVariance = 1e4;
 
-// The match's covariance (already scaled by the tracker's match_covariance_scale) multiplied by
-// its gate factor (tracker.h), each eigenvalue capped at kMaxTrackingVariance: an unmeasured
-// direction's 10⁴ times either factor would make the edge's information too weak to be valid.
+// The match's covariance multiplied by the tracker's gate factor (tracker.h), each eigenvalue
+// capped at the unmeasured variance, so that inflating it keeps the edge's information
+// well-conditioned.
 Eigen::Matrix3d gated_covariance(const Eigen::Matrix3d& covariance, double inflation) {
+  if (inflation == 1.0) return covariance;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(0.5 *
                                                              (covariance + covariance.transpose()));
   const Eigen::Vector3d values =
-      (inflation * eigen.eigenvalues()).cwiseMin(kMaxTrackingVariance).cwiseMax(0.0);
+      (inflation * eigen.eigenvalues()).cwiseMin(frontend::kUnmeasuredMatchVariance).cwiseMax(0.0);
   return eigen.eigenvectors() * values.asDiagonal() * eigen.eigenvectors().transpose();
 }
 

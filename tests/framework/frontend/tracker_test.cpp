@@ -11,11 +11,14 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "framework/plugin/plugin_registry.h"
+#include "framework/rig/sdk_rig.h"
 
 namespace avm::frontend {
 namespace {
@@ -116,7 +119,8 @@ TEST(TrackerTest, ACorridorOfParallelLinesKeepsThePredictedAlongLineMotion) {
 // match_covariance_scale is 1 here except in the last part, which checks what it scales.
 TEST(TrackerTest, TheGateInflatesTheCovarianceOfAMatchFarFromThePrediction) {
   struct Row {
-    double d2, inflation, variance_x;
+    double d2, inflation;
+    Eigen::Vector3d variances;  // eigenvalues of the match's planar covariance, ascending
     bool matched;
   };
   const auto run = [](double gate, int shifted_frame, int64_t* gated, double scale = 1.0) {
@@ -137,7 +141,9 @@ TEST(TrackerTest, TheGateInflatesTheCovarianceOfAMatchFarFromThePrediction) {
         for (avm_point& p : pts) p.y += 0.5f;
       }
       const TrackedFrame& t = tracker.track(stamp, {stamp, pts.data(), pts.size()});
-      rows.push_back({t.mahalanobis2, t.match_inflation, t.match.covariance.m[0], t.matched});
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(
+          rig::planar_covariance(t.match.covariance));
+      rows.push_back({t.mahalanobis2, t.match_inflation, eigen.eigenvalues(), t.matched});
     }
     *gated = tracker.stats().gated;
     return rows;
@@ -162,16 +168,23 @@ TEST(TrackerTest, TheGateInflatesTheCovarianceOfAMatchFarFromThePrediction) {
   }
   EXPECT_EQ(inflated, gated_on);
 
-  // match_covariance_scale multiplies the matcher's covariance before the gate sees it, so the
-  // shifted frame's d² falls (to 1448 from 1726 measured: here the test mode's prediction
-  // covariance, not the match's, dominates S).
+  // match_covariance_scale multiplies the matcher's covariance in its measured directions before
+  // the gate sees it; the corridor's unmeasured along-line direction (10⁴) stays. So the shifted
+  // frame's d² falls (to 1448 from 1726 measured: here the test mode's prediction covariance,
+  // not the match's, dominates S).
   int64_t gated_scaled = 0;
   const std::vector<Row> scaled = run(300.0, kShifted, &gated_scaled, 30.0);
   ASSERT_EQ(scaled.size(), on.size());
   for (size_t i = 0; i < on.size(); ++i) {
-    if (on[i].matched) {
-      EXPECT_NEAR(scaled[i].variance_x, 30.0 * on[i].variance_x, 1e-9 * on[i].variance_x);
+    if (!on[i].matched) continue;
+    for (int k = 0; k < 3; ++k) {
+      const double v = on[i].variances[k];
+      const double expected = v >= kUnmeasuredMatchVariance
+                                  ? v
+                                  : std::min(30.0 * v, kUnmeasuredMatchVariance);
+      EXPECT_NEAR(scaled[i].variances[k], expected, 1e-6 * expected) << "frame " << i;
     }
+    EXPECT_NEAR(on[i].variances[2], kUnmeasuredMatchVariance, 1e-6) << "frame " << i;  // along x
   }
   EXPECT_LT(scaled[kRow].d2, 0.95 * on[kRow].d2);
 }
