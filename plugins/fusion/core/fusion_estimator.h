@@ -60,7 +60,10 @@ struct FusionOptions {
   double w1 = 1.0;                 // fusion weight of the IMU: process noise σ²/w1
   double w2 = 1.0;                 // fusion weight of the wheels: measurement noise σ²/w2
   double speed_random_walk = 1.5;  // [m/s/√s] speed process noise (acceleration PSD)
-  double wheel_scale_stddev = 0.005;  // prior σ of each rear wheel's relative scale error
+  // Prior σ of each rear wheel's relative scale error. Tighter than the simulator's 0.5 %
+  // radius spread on purpose: the gyro still measures the difference of the two, and a tight
+  // prior keeps pose corrections from moving their mean (the distance scale) frame to frame.
+  double wheel_scale_stddev = 0.002;
 };
 
 // Parameter groups: each mode declares only the parameters it reads.

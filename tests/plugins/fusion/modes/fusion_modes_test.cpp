@@ -244,13 +244,13 @@ TEST(FusionModes, ImuWheelLearnsTheRearWheelScaleErrorFromTheGyro) {
     return std::abs(wrap_angle(from_avm_pose(m.predict(120'000'000'000).pose, "t").yaw -
                                truth.yaw));
   };
-  // Measured (build/release/tests/fusion_modes_test, noise-free feed): yaw error 0.0040 rad
-  // learning, 0.748 rad with the scales fixed (its bias estimate pulled to -0.0018 rad/s);
-  // position error 0.278 m after about 300 m; bias 0.005042 rad/s.
-  EXPECT_LT(yaw_error(learning), 0.006);
+  // Measured (build/release/tests/fusion_modes_test, noise-free feed, wheel_scale_stddev
+  // 0.002): yaw error 0.0037 rad learning, 0.748 rad with the scales fixed (its bias estimate
+  // pulled to -0.0018 rad/s); position error 0.230 m after about 300 m; bias 0.005048 rad/s.
+  EXPECT_LT(yaw_error(learning), 0.0055);
   EXPECT_GT(yaw_error(old), 0.3);
   EXPECT_NEAR(learning.state().gyro_bias[2], 0.005, 1e-4);
-  expect_pose_near(learning, 120'000'000'000, truth, 0.4, 0.006);
+  expect_pose_near(learning, 120'000'000'000, truth, 0.33, 0.0055);
 }
 
 TEST(FusionModes, SlipIsFlaggedWhenWheelAndGyroYawRatesDisagree) {
