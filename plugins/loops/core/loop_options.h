@@ -12,10 +12,13 @@
 //   exclude_recent_submaps 2: the current keyframe belongs to the live current and next submaps;
 //     the two newest finished ones overlap them in time (50 % overlap), a match there is
 //     odometry, not a loop.
-//   search_window_m 12 / search_window_deg 15: the drift after a long detour that the coarse
-//     search must absorb. On configs/loop_1km.yaml (3 % drift, revisits after 250-400 m) the
-//     first keyframes of a revisit are 5-10 m and up to ~10° off; with the earlier 4 m / 6°
-//     every true candidate failed the coarse search there (docs/loops.md, "On the 1 km drive").
+//   search_window_m 6 / search_window_deg 15: the drift after a long detour that the coarse
+//     search must absorb, and no more: every metre of window admits look-alike places of the
+//     repetitive garage (aisle pitch 8.5-11.7 m). With the odometry of 2026-12 (3 % drift) the
+//     window was 12 m; since imu_wheel learns its wheel scales (about 1 % drift, revisits after
+//     250-400 m off by 1-4 m), 6 m raised spq's precision on configs/loop_1km.yaml from
+//     0.878 / 0.871 / 0.850 to 0.989 / 0.962 / 0.873 (layouts 1-3, noise seed 1, replays of
+//     one recording each) at higher recall (docs/loops.md, "On the 1 km drive").
 //   coarse_resolution_m 0.1 / coarse_sigma_m 0.15: the likelihood grid's cell and the width of
 //     its Gaussian, about one painted stripe (0.12-0.15 m).
 //   min_coarse_score 0.3, min_score 0.7: measured, see the fields.
@@ -47,7 +50,7 @@ struct LoopOptions {
 
   // ---- coarse correlative search (coarse_search.h) ----
   // Half-widths of the window around the guess T_submap_keyframe: ±x, ±y [m] and ±yaw [rad].
-  double search_window_m = 12.0;
+  double search_window_m = 6.0;
   double search_window_rad = 15.0 * kDegree;
   // Cell of the per-class likelihood grids [m] and σ of their Gaussian [m].
   double coarse_resolution_m = 0.1;
