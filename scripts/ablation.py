@@ -6,6 +6,7 @@
 Usage: scripts/ablation.py [--avm-slam build/release/bin/avm-slam] [--plugin-dir DIR ...]
                            [--out docs/results.md] [--work runs/ablation] [--jobs 2]
                            [--layouts 1,2,3] [--noise-seeds 1,2,3] [--resume] [--quick]
+                           [--perception-from DIR]
 
 Datasets: garage layouts (source.params.seed and the run's seed) × sensor-noise seeds
 (source.params.noise_seed) of the drive of configs/loop_1km.yaml on the small rig
@@ -33,6 +34,12 @@ the build (avm-slam and its plugins) and than the markers of the runs it reads, 
 interrupted ablation goes on where it stopped and noise seeds can be added later; the wall-time
 table then counts the reused commands and their run time apart.
 
+--perception-from DIR replays each recording's perception from DIR's caches instead of perceiving
+the BEV again (DIR/L<l>_N<n>/rec_flare/perception.avmpc and rec_no_flare/, an earlier ablation's
+work folder; the perception cache is exact, docs/frontend.md), for changes behind perception
+(fusion, tracking, the back-end): the recordings then take a minute or two instead of five to
+seven. Table I (eval-perception) still perceives. The section says so.
+
 --quick is the CI smoke test: the first layout and noise seed, a ~260 m drive with one revisit,
 fewer scored frames, a temporary --work unless given, the section to --out (default
 WORK/ablation.md, never docs/results.md) and to stdout.
@@ -58,6 +65,7 @@ RESULTS = os.path.join(ROOT, "docs/results.md")
 CONFIG = "configs/loop_1km.yaml"
 RIG = "source.params.rig=rigs/sim_garage_small.yaml"
 RECORD_STREAMS = "source.params.streams=[bev, imu, wheels, ground_truth]"
+REPLAY_STREAMS = "source.params.streams=[imu, wheels, ground_truth]"  # perception from a cache
 QUICK_DRIVE = ["source.params.target_length_m=200", "source.params.revisits=1",
                "source.params.revisit_detour_m=60"]
 NO_FLARE_REMOVAL = "frontend.flare_remover.plugin="
@@ -279,6 +287,9 @@ def parse_args():
     parser.add_argument("--resume", action="store_true",
                         help="skip the commands an earlier invocation finished (their markers)")
     parser.add_argument("--quick", action="store_true", help="the CI smoke test")
+    parser.add_argument("--perception-from", metavar="DIR",
+                        help="replay the recordings' perception from the caches of an earlier "
+                        "ablation's work folder DIR (see above)")
     args = parser.parse_args()
     if args.jobs < 1:
         parser.error("--jobs: at least 1")
@@ -328,9 +339,26 @@ class Ablation:
     def perception_json(self, layout):
         return path(os.path.join(self.work, f"perception_L{layout}.json"))
 
+    def cache(self, dataset, name):
+        """The perception cache a run of `dataset` replays: recording `name`'s own, or with
+        --perception-from the one of that folder's same dataset and recording."""
+        if not self.args.perception_from:
+            return os.path.join(self.run_dir(dataset, name), "perception.avmpc")
+        return path(os.path.join(self.args.perception_from, os.path.basename(dataset.dir), name,
+                                 "perception.avmpc"))
+
     def recordings(self):
-        keep = ["output.save_mapping_input=true", "output.save_perception=true"]
-        runs = [self.run(d, name, [RECORD_STREAMS] + keep + extra) for d in self.datasets
+        if self.args.perception_from:
+            missing = [c for d in self.datasets for n in ("rec_flare", "rec_no_flare")
+                       if not os.path.isfile(os.path.join(ROOT, c := self.cache(d, n)))]
+            if missing:
+                sys.exit("--perception-from: no perception cache " + ", ".join(missing))
+            keep = ["output.save_mapping_input=true", "output.save_perception=false"]
+            replay = lambda d, n: [REPLAY_STREAMS, f"frontend.perception_cache={self.cache(d, n)}"]
+        else:
+            keep = ["output.save_mapping_input=true", "output.save_perception=true"]
+            replay = lambda d, n: [RECORD_STREAMS]
+        runs = [self.run(d, name, replay(d, name) + keep + extra) for d in self.datasets
                 for name, extra in (("rec_flare", []), ("rec_no_flare", [NO_FLARE_REMOVAL]))]
         scores = [[self.exe, "eval-perception", "--config", CONFIG, "--threads", self.threads]
                   + self.plugins + ["--every", self.every, "--max-frames", self.frames]
@@ -348,8 +376,7 @@ class Ablation:
     def fusion_runs(self):
         """Tracking alone from each flare-on recording's perception cache."""
         return [self.run(d, fusion_name(mode, icp), [
-            "source.params.streams=[imu, wheels, ground_truth]",
-            f"frontend.perception_cache={self.run_dir(d, 'rec_flare')}/perception.avmpc",
+            REPLAY_STREAMS, f"frontend.perception_cache={self.cache(d, 'rec_flare')}",
             f"fusion.plugin={mode}", f"frontend.matcher.plugin={'icp_line' if icp else ''}"]
             + TRACK_ONLY) for d in self.datasets for mode in MODES for icp in (True, False)]
 
@@ -401,9 +428,8 @@ def main():
     recordings = ablation.recordings()
     runner.phase("perception: the recordings and Table I", recordings)
     for d in ablation.datasets:
-        if not os.path.exists(os.path.join(ROOT, ablation.run_dir(d, "rec_flare"),
-                                           "perception.avmpc")):
-            sys.exit(f"{ablation.run_dir(d, 'rec_flare')}: no perception.avmpc although "
+        if not os.path.exists(os.path.join(ROOT, ablation.cache(d, "rec_flare"))):
+            sys.exit(f"{ablation.cache(d, 'rec_flare')}: no perception.avmpc although "
                      "output.save_perception was set")
     replays = ablation.replays()
     runner.phase("back-end replays", replays)
@@ -473,7 +499,12 @@ def render(ablation, runner, invocation, out_file):
              "pixel) without truth images. Each figure is the median over the datasets and, in "
              "brackets, their range; *(k of n)* where it is undefined on some (a precision without "
              "an accepted loop). Metrics: [evaluation](evaluation.md) (`avm-slam eval`; ATE after "
-             "SE(2) alignment).", ""]
+             "SE(2) alignment)."
+             + (f" The recordings replay their perception (BEV stitching, flare removal, "
+                f"segmentation, extraction) from the caches in `{path(a.args.perception_from)}` "
+                "(`--perception-from`: an earlier ablation's recordings of the same datasets; "
+                "the cache is exact, [frontend](frontend.md#the-perception-cache)); Table I "
+                "perceives again." if a.args.perception_from else ""), ""]
 
     lines += ["### Simulator difficulty", "",
               "From each flare-on recording's `truth/difficulty.json` "
