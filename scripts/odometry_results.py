@@ -31,7 +31,7 @@ ACCURACY = re.compile(
     r"accuracy: ATE \(SE\(2\)-aligned\) RMSE (?P<ate>\S+) m, max \S+ m over (?P<poses>\d+) poses; "
     r"drift (?P<drift>\S+) % of (?P<length>\S+) m \(end-point error (?P<end>\S+) m\)"
     r"(; RPE/100 m (?P<rpe>\S+) m \((?P<rpe_pct>\S+) %, (?P<rpe_deg>\S+) deg\))?")
-TRACKING = re.compile(r"tracking: (\d+) frames, (\d+) matched by (\S+) \((\d+) degenerate\)")
+TRACKING = re.compile(r"tracking: (\d+) frames, (\d+) matched by (\S+) \((\d+) degenerate[,)]")
 
 
 def fmt(value, digits):
