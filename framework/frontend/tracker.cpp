@@ -22,7 +22,6 @@ Eigen::Isometry3d predicted(const sdk::FusionMode& fusion, int64_t stamp_ns,
   return planar_part(rig::from_avm_pose(p.pose));
 }
 
-// The planar (x, y, yaw) block of a right-perturbation covariance.
 // The planar covariance's measured directions (variance < kUnmeasuredMatchVariance) times
 // `scale`, capped there; an unmeasured direction (a degenerate aisle) stays as the matcher
 // reported it, as does every non-planar entry.

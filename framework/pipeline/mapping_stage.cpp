@@ -26,7 +26,6 @@ using mapping::Pose2d;
 const Eigen::Matrix3d kFallbackCovariance =
     Eigen::Vector3d(0.01, 0.01, std::pow(M_PI / 180.0, 2)).asDiagonal();
 
-
 // The match's covariance multiplied by the tracker's gate factor (tracker.h), each eigenvalue
 // capped at the unmeasured variance, so that inflating it keeps the edge's information
 // well-conditioned.
