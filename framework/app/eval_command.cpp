@@ -53,11 +53,15 @@ int evaluate(const EvalOptions& o) {
     json << eval::to_json(e).dump(2) << "\n";
     if (!json) return fail(kRuntimeFailure, json_file.string() + ": cannot write");
     const fs::path verdicts_file = out / "loop_verdicts.csv";
-    if (e.loops) eval::write_loop_verdicts(*e.loops, verdicts_file);
+    const fs::path opportunities_file = out / "loop_opportunities.csv";
+    if (e.loops) {
+      eval::write_loop_verdicts(*e.loops, verdicts_file);
+      eval::write_loop_opportunities(*e.loops, opportunities_file);
+    }
     std::cout << "run: " << run.string() << " (truth " << files.truth.string() << ")\n";
     for (const std::string& line : eval::summary_lines(e)) std::cout << line << "\n";
     std::cout << "figures: " << json_file.string();
-    if (e.loops) std::cout << ", " << verdicts_file.string();
+    if (e.loops) std::cout << ", " << verdicts_file.string() << ", " << opportunities_file.string();
     if (o.plots) {
       for (const fs::path& p : eval::write_run_plots(e, out)) std::cout << ", " << p.string();
     }
@@ -77,19 +81,21 @@ void add_eval_command(CLI::App& app, int* exit_code) {
       "Evaluate a finished run from its run directory and ground truth alone: ATE (SE(2) and "
       "SE(3) alignment), RPE, drift, map accuracy (surveyed points, the paper's Table II, and "
       "dense against the marking map), segmentation IoU, loop precision and recall, and each "
-      "stage's frames per second; writes eval.json, loop_verdicts.csv and PNG plots.");
+      "stage's frames per second; writes eval.json, loop_verdicts.csv, loop_opportunities.csv and PNG plots.");
   cmd->add_option("--run", o->run, "The run directory (from avm-slam run or avm-slam map)")
       ->required();
   cmd->add_option("--truth", o->truth,
                   "The ground-truth folder: trajectory.tum, and where present labels/, "
                   "flare_mask/, surveyed_points.csv, vector_map.json (default: RUN/truth)");
   cmd->add_option("--out", o->out, "Where eval.json and the plots go (default: RUN/eval)");
-  cmd->add_flag("!--no-plots", o->plots, "Write eval.json (and loop_verdicts.csv) only");
+  cmd->add_flag("!--no-plots", o->plots, "Write eval.json (and the loop CSVs) only");
   cmd->footer(
       "Plots: trajectory.png (estimates SE(2)-aligned over the truth), error_along_path.png "
       "(ATE error against ground-truth path length), map_over_truth.png (map points through the "
       "map trajectory's SE(2) alignment over the truth's marking polygons). loop_verdicts.csv: "
-      "every loop candidate with its score and its translation and yaw error against the truth. "
+      "every loop candidate with its score and its translation and yaw error against the truth; "
+      "loop_opportunities.csv: every revisiting keyframe, whether a true loop closed there, and "
+      "how many of its candidates were true. "
       "A part whose inputs the run lacks (no back-end, no loop detector, no sampled labels) is "
       "listed as not evaluated. The metrics are defined in docs/evaluation.md.\n"
       "Exit codes: 0 success, 1 runtime failure (unreadable or malformed file), 2 usage error.");

@@ -43,7 +43,7 @@ LoopTruthResult evaluate_loops(const std::vector<LoopClosure>& loops,
   }
   LoopTruthResult result;
   result.verdicts.reserve(loops.size());
-  std::set<std::int64_t> recalled;  // keyframes with a true accepted loop
+  std::set<std::int64_t> recalled;  // keyframes with a true accepted loop closing a revisit
   for (std::size_t k = 0; k < loops.size(); ++k) {
     const LoopClosure& loop = loops[k];
     if (!loop.T_submap_kf.matrix().allFinite()) {
@@ -69,7 +69,7 @@ LoopTruthResult evaluate_loops(const std::vector<LoopClosure>& loops,
       ++result.accepted;
       if (verdict.is_true) {
         ++result.true_accepted;
-        recalled.insert(loop.keyframe_id);
+        if (loop.closes_revisit) recalled.insert(loop.keyframe_id);
       }
     } else if (verdict.is_true) {
       ++result.true_rejected;

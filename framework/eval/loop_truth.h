@@ -19,7 +19,8 @@ namespace avm::eval {
 // |yaw(E)| <= max_yaw_error_rad (yaw = atan2(R10, R00); roll and pitch, which the BEV does not
 // observe, are not judged).
 //   precision = true accepted loops / accepted loops
-//   recall    = opportunity keyframes with >= 1 true accepted loop / opportunity keyframes
+//   recall    = opportunity keyframes with >= 1 true accepted loop that closes a revisit
+//               (LoopClosure::closes_revisit) / opportunity keyframes
 // The opportunity set (keyframes that revisit mapped ground) is computed by the caller from
 // ground truth. 0/0 is NaN in both (no accepted loop: precision undefined; no opportunity:
 // recall undefined); the counts are always reported.
@@ -41,6 +42,10 @@ struct LoopClosure {
   // Whether the detector accepted (and the back-end used) the loop. Rejected candidates are
   // classified too, but enter neither precision nor recall.
   bool accepted = true;
+  // Whether the submap lies far enough behind the keyframe (the caller's test, e.g. path
+  // travelled) that matching it closes a loop rather than repeating odometry. Only such a loop
+  // recalls its keyframe; precision counts every accepted loop.
+  bool closes_revisit = true;
 };
 
 // Ground-truth poses in one world frame, by id.

@@ -131,12 +131,24 @@ RunLoopEvaluation evaluate_run_loops(const RunFiles& files,
   }
 
   RunLoopEvaluation out;
+  for (const int64_t id : opportunity_ids) out.opportunity_stamps[id] = stamp_of.at(id);
   out.keyframes = map.keyframes.size();
   out.truth_options = truth_options;
   out.opportunity_options = opportunities;
   const fs::path report = files.run / "loops.csv";
-  const std::vector<LoopClosure> loops =
+  std::vector<LoopClosure> loops =
       fs::exists(report) ? read_loop_report(report, stamp_of) : std::vector<LoopClosure>{};
+  std::map<int64_t, int64_t> last_keyframe_of;  // submap id → its newest keyframe
+  for (const io::MapSubmap& s : map.submaps) {
+    if (!s.keyframe_ids.empty()) last_keyframe_of[s.id] = s.keyframe_ids.back();
+  }
+  for (LoopClosure& l : loops) {
+    // The same path gap as the opportunities': a match with a submap just behind is odometry.
+    const auto last = last_keyframe_of.find(l.submap_id);
+    l.closes_revisit = last != last_keyframe_of.end() && path_at.count(l.keyframe_id) > 0 &&
+                       path_at.at(l.keyframe_id) - path_at.at(last->second) >=
+                           opportunities.min_path_gap_m;
+  }
   out.candidates = loops.size();
   out.truth = evaluate_loops(loops, ground_truth, opportunity_ids, truth_options);
   out.loops = loops;
@@ -167,6 +179,37 @@ void write_loop_verdicts(const RunLoopEvaluation& e, const fs::path& file) {
                   static_cast<long long>(l.keyframe_stamp_ns % 1000000000),
                   static_cast<long long>(l.submap_id), l.accepted ? 1 : 0, l.score,
                   v.translation_error_m, v.yaw_error_rad * 180.0 / kPi, v.is_true ? 1 : 0);
+    out << row;
+  }
+  if (!out) throw std::runtime_error(file.string() + ": cannot write");
+}
+
+void write_loop_opportunities(const RunLoopEvaluation& e, const fs::path& file) {
+  struct Tally {
+    int candidates = 0, true_candidates = 0;
+    bool recalled = false;
+  };
+  std::map<int64_t, Tally> tally;
+  for (std::size_t k = 0; k < e.loops.size(); ++k) {
+    const LoopClosure& l = e.loops[k];
+    if (e.opportunity_stamps.count(l.keyframe_id) == 0) continue;
+    Tally& t = tally[l.keyframe_id];
+    const bool is_true = e.truth.verdicts.at(k).is_true && l.closes_revisit;
+    ++t.candidates;
+    t.true_candidates += is_true ? 1 : 0;
+    t.recalled = t.recalled || (is_true && l.accepted);
+  }
+  std::ofstream out(file);
+  out << "# every revisiting keyframe of the run and whether a true loop closed there "
+         "(docs/evaluation.md)\n"
+      << "keyframe,stamp,recalled,candidates,true_candidates\n";
+  char row[120];
+  for (const auto& [id, stamp] : e.opportunity_stamps) {
+    const Tally t = tally.count(id) ? tally.at(id) : Tally{};
+    std::snprintf(row, sizeof(row), "%lld,%lld.%09lld,%d,%d,%d\n", static_cast<long long>(id),
+                  static_cast<long long>(stamp / 1000000000),
+                  static_cast<long long>(stamp % 1000000000), t.recalled ? 1 : 0, t.candidates,
+                  t.true_candidates);
     out << row;
   }
   if (!out) throw std::runtime_error(file.string() + ": cannot write");

@@ -15,7 +15,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -33,6 +35,8 @@ struct RunLoopEvaluation {
   std::size_t candidates = 0;  // rows of loops.csv with a submap
   std::size_t keyframes = 0;
   std::vector<LoopClosure> loops;  // the candidates, in loops.csv's order; truth.verdicts matches
+  // The opportunity keyframes (ids) with their stamps [ns].
+  std::map<std::int64_t, std::int64_t> opportunity_stamps;
   LoopTruthResult truth;
   LoopTruthOptions truth_options;
   LoopOpportunityOptions opportunity_options;
@@ -52,5 +56,12 @@ std::string to_string(const RunLoopEvaluation& evaluation);
 // yaw_error_deg,true (docs/evaluation.md). Throws std::runtime_error naming the file when it
 // cannot be written.
 void write_loop_verdicts(const RunLoopEvaluation& evaluation, const std::filesystem::path& file);
+
+// Writes one row per opportunity keyframe: keyframe,stamp,recalled,candidates,true_candidates
+// (recalled: a true accepted loop; true_candidates: candidates whose estimate is true, accepted
+// or not; both only with submaps min_path_gap_m behind, as for recall). It tells a revisit the detector never tried from one whose true match it rejected.
+// Throws std::runtime_error naming the file when it cannot be written.
+void write_loop_opportunities(const RunLoopEvaluation& evaluation,
+                              const std::filesystem::path& file);
 
 }  // namespace avm::eval

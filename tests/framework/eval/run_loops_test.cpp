@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -150,6 +151,45 @@ TEST_F(RunLoopsTest, JudgesEachRowAgainstTheSubmapOrigin) {
   EXPECT_THAT(lines[2], ::testing::EndsWith(",3,1,0.8000,0.5000,0.000,0"));
   EXPECT_THAT(lines[3], ::testing::EndsWith(",3,0,0.8000,0.0000,0.000,1"));
   EXPECT_THROW(write_loop_verdicts(e, dir_ / "no_such_folder" / "v.csv"), std::runtime_error);
+}
+
+TEST_F(RunLoopsTest, OnlyALoopWithASubmapFarBehindRecallsItsKeyframe) {
+  // Keyframe 100 (x = 20, heading π) is true against submap 18 (keyframes 90-99, origin x = 30,
+  // heading π: T_submap_keyframe = (10, 0, 0)), but that submap ends 1 m of path behind it: the
+  // match repeats odometry. Keyframe 101 (x = 19) against submap 3 (origin x = 15, heading 0,
+  // 77 m behind) closes the loop.
+  write_loops(row(100, 18, true, 10.0, 0.0, 0.0) + row(101, 3, true, 4.0, 0.0, M_PI) +
+              row(101, 18, false, 11.0, 0.0, 0.0));
+  const RunLoopEvaluation e = evaluate_run_loops(dir_);
+  ASSERT_EQ(e.loops.size(), 3U);
+  EXPECT_TRUE(e.truth.verdicts[0].is_true);
+  EXPECT_FALSE(e.loops[0].closes_revisit);
+  EXPECT_TRUE(e.loops[1].closes_revisit);
+  EXPECT_EQ(e.truth.true_accepted, 2U);
+  EXPECT_DOUBLE_EQ(e.truth.precision, 1.0);
+  EXPECT_EQ(e.truth.recalled_keyframes, 1U);  // 101 only
+  EXPECT_EQ(e.truth.recalled_outside_opportunities, 0U);
+  ASSERT_EQ(e.opportunity_stamps.size(), e.truth.opportunities);
+  EXPECT_EQ(e.opportunity_stamps.at(100), stamp_of(100));
+
+  // loop_opportunities.csv: a row per opportunity, ascending; 100's loop does not count.
+  write_loop_opportunities(e, dir_ / "loop_opportunities.csv");
+  std::ifstream in(dir_ / "loop_opportunities.csv");
+  std::map<std::string, std::string> by_keyframe;
+  std::string header;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    if (header.empty()) {
+      header = line;
+    } else {
+      by_keyframe[line.substr(0, line.find(','))] = line;
+    }
+  }
+  EXPECT_EQ(header, "keyframe,stamp,recalled,candidates,true_candidates");
+  EXPECT_EQ(by_keyframe.size(), e.truth.opportunities);
+  EXPECT_EQ(by_keyframe["100"], "100,101.000000000,0,1,0");
+  EXPECT_EQ(by_keyframe["101"], "101,102.000000000,1,2,1");
+  EXPECT_THROW(write_loop_opportunities(e, dir_ / "no_such_folder" / "o.csv"), std::runtime_error);
 }
 
 TEST_F(RunLoopsTest, NamesTheFileAndLineOfABadRow) {
