@@ -80,7 +80,7 @@ backend:                   # the Mapping module (docs/mapping.md)
   loop_detector:           # loop closure between submaps: spq | ordinary | "" (none)
     plugin: spq            # SPQ (docs/loops.md); its class weights: classes[].spq_weight
     params: {}
-  loop_query_keyframes: 10 # keyframes whose points form a keyframe's loop query; 1 = itself
+  loop_query_keyframes: 20 # keyframes whose points form a keyframe's loop query; 1 = itself
   submap:
     keyframes_per_submap: 10   # keyframes inserted into one submap
     next_submap_at: 0.5        # the next submap starts at this fraction (paper: 50 %)

@@ -115,7 +115,7 @@ struct BackendOptions {
   bool enabled = true;                // submaps and the global map from the tracked keyframes
   bool kinematic_constraints = true;  // keyframe–keyframe edges from the fusion mode ("Add.")
   PluginSlot loop_detector;           // family loop_detector (ordinary or spq)
-  int loop_query_keyframes = 10;      // keyframes in a loop query (mapping/mapper.h)
+  int loop_query_keyframes = 20;      // keyframes in a loop query (mapping/mapper.h)
   SubmapOptions submap;
   PoseGraphOptions pose_graph;
 };

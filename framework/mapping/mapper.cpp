@@ -3,7 +3,9 @@
 #include "framework/mapping/mapper.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "framework/frontend/tracker.h"
@@ -59,7 +61,7 @@ void Mapper::optimize() {
 }
 
 std::vector<avm_point> Mapper::loop_query(const MappingKeyframe& keyframe) {
-  query_.push_back({keyframe.T_odom_keyframe, keyframe.points});
+  query_.push_back({keyframe.id, keyframe.T_odom_keyframe, keyframe.points});
   while (static_cast<int>(query_.size()) > loop_query_keyframes_) query_.pop_front();
   if (loop_query_keyframes_ == 1) return keyframe.points;
   const Pose2d T_keyframe_odom = backend::inverse(keyframe.T_odom_keyframe);
@@ -68,6 +70,15 @@ std::vector<avm_point> Mapper::loop_query(const MappingKeyframe& keyframe) {
     append_transformed(q.points, backend::compose(T_keyframe_odom, q.T_odom_keyframe), &merged);
   }
   return frontend::voxel_filter(merged.data(), merged.size(), query_voxel_m_);
+}
+
+bool Mapper::shares_query_keyframes(const FinishedSubmap& submap) const {
+  for (const QueryKeyframe& q : query_) {
+    if (std::binary_search(submap.keyframe_ids.begin(), submap.keyframe_ids.end(), q.id)) {
+      return true;
+    }
+  }
+  return false;
 }
 
 void Mapper::detect_loops(const MappingKeyframe& keyframe) {
@@ -79,16 +90,26 @@ void Mapper::detect_loops(const MappingKeyframe& keyframe) {
   const std::vector<avm_loop_candidate> rows =
       detector_->detect(keyframe.id, points, avm_pose_of(global_.T_map_keyframe(keyframe.id)));
   bool accepted = false;
-  for (const avm_loop_candidate& row : rows) {
-    loop_rows_.push_back({keyframe.stamp_ns, row});
-    if (row.accepted == 0) {
-      continue;
-    }
-    if (row.keyframe_id != keyframe.id || global_.submaps().count(row.submap_id) == 0) {
+  for (avm_loop_candidate row : rows) {
+    if (row.accepted != 0 &&
+        (row.keyframe_id != keyframe.id || global_.submaps().count(row.submap_id) == 0)) {
       throw std::invalid_argument("loop detector: accepted a loop keyframe " +
                                   std::to_string(row.keyframe_id) + " → submap " +
                                   std::to_string(row.submap_id) + " for keyframe " +
                                   std::to_string(keyframe.id) + " (unknown submap or keyframe)");
+    }
+    if (row.accepted != 0 && shares_query_keyframes(global_.submaps().at(row.submap_id))) {
+      // The query holds some of the submap's own keyframes: the match is partly the submap
+      // against itself, odometry and not a loop (the detector excluded too few recent
+      // submaps for backend.loop_query_keyframes).
+      row.accepted = 0;
+      std::snprintf(row.reason, sizeof row.reason,
+                    "rejected by the mapper: submap %lld holds keyframes of the query",
+                    static_cast<long long>(row.submap_id));
+    }
+    loop_rows_.push_back({keyframe.stamp_ns, row});
+    if (row.accepted == 0) {
+      continue;
     }
     LoopConstraint loop;
     loop.keyframe_id = row.keyframe_id;

@@ -13,8 +13,10 @@
 // (detect, its loop query — MapperOptions::loop_query_keyframes — in base_link at its current
 // T_map_keyframe) once it is in the graph. Each
 // accepted candidate becomes a loop edge (information from the matcher's covariance, with the
-// floor of constraints.h); the graph is optimized once after a keyframe's accepted loops. Every
-// candidate row, accepted or not, is kept for the loop report (loop_rows()).
+// floor of constraints.h); the graph is optimized once after a keyframe's accepted loops. An
+// accepted candidate whose submap holds a keyframe of the query is turned into a rejected row
+// (the match would be partly the submap against itself). Every candidate row, accepted or not,
+// is kept for the loop report (loop_rows()).
 //
 // corrected() maps a tracked odom pose into `map` through the newest keyframe at or before its
 // stamp (T_map_keyframe ∘ T_odom_keyframe⁻¹ ∘ T_odom_base), so after finish() a whole
@@ -42,8 +44,10 @@ struct MapperOptions {
   // few metres) and voxel-filtered per class at submap.voxel_m. 1 = the keyframe alone. A
   // query over several keyframes sees more of the place: more markings to pre-qualify by (SPQ)
   // and to tell a repeated aisle from the revisited one. On configs/loop_1km.yaml, 10 (a
-  // submap's worth) took spq from 0 to 43 accepted loops, 38 of them true (docs/loops.md).
-  int loop_query_keyframes = 10;
+  // submap's worth) took spq from 0 to 43 accepted loops, 38 of them true; 20 (with the
+  // detector excluding its 4 newest submaps, which hold keyframes of such a query) cut the false
+  // loops on seven recordings from 42 to 17 and lowered the map ATE on six (docs/loops.md).
+  int loop_query_keyframes = 20;
 };
 
 struct MappingStats {
@@ -85,6 +89,8 @@ class Mapper {
   void detect_loops(const MappingKeyframe& keyframe);
   // The keyframe's loop query (MapperOptions::loop_query_keyframes), in its base_link.
   std::vector<avm_point> loop_query(const MappingKeyframe& keyframe);
+  // Whether some keyframe of the current loop query belongs to `submap`.
+  bool shares_query_keyframes(const FinishedSubmap& submap) const;
 
   SubMapper submapper_;
   GlobalMapper global_;
@@ -92,6 +98,7 @@ class Mapper {
   std::vector<LoopRow> loop_rows_;
   std::map<int64_t, int64_t> keyframe_by_stamp_;  // stamp → keyframe id
   struct QueryKeyframe {
+    int64_t id = 0;
     Pose2d T_odom_keyframe;
     std::vector<avm_point> points;
   };

@@ -257,6 +257,9 @@ std::optional<std::string> exercise_loop_detector(sdk::LoopDetector detector,
   detector.add_submap(4, {0, rich.data(), rich.size()}, planar_pose(-30.0, 0.0, 0.0));
   detector.add_submap(5, {0, rich.data(), rich.size()}, planar_pose(500.0, 0.0, 0.0));
   detector.add_submap(6, {0, rich.data(), rich.size()}, planar_pose(900.0, 0.0, 0.0));
+  // Two more far away, so that 1..4 stay candidates under the default exclude_recent_submaps 4.
+  detector.add_submap(7, {0, rich.data(), rich.size()}, planar_pose(1300.0, 0.0, 0.0));
+  detector.add_submap(8, {0, rich.data(), rich.size()}, planar_pose(1700.0, 0.0, 0.0));
   detector.update_poses({3}, {planar_pose(0.1, -0.2, 0.0)});
 
   std::string out;

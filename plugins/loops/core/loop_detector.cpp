@@ -189,6 +189,11 @@ void LoopDetector::match(const Submap& submap, const Pose2& T_map_keyframe,
     set_reason(row, "rejected: degenerate");
     return;
   }
+  if (m.overlap_points < options_.min_overlap_points) {
+    set_reason(row, "rejected: overlap %d < %d points", m.overlap_points,
+               options_.min_overlap_points);
+    return;
+  }
   if (m.score < options_.min_score) {
     set_reason(row, "rejected: score %.3f < %.3f", m.score, options_.min_score);
     return;

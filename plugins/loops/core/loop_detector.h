@@ -26,8 +26,9 @@
 //      "rejected: coarse score below C".
 //   3. The matcher refines from the coarse pose: set_target(s's points) when s is not the
 //      matcher's current target, match_target(keyframe points, coarse pose). Then, in order:
-//      not converged → "rejected: not converged"; degenerate → "rejected: degenerate"; score <
-//      min_score → "rejected: score S < T"; else accepted ("accepted: score S >= T").
+//      not converged → "rejected: not converged"; degenerate → "rejected: degenerate"; overlap
+//      below min_overlap_points → "rejected: overlap N < M points"; score < min_score →
+//      "rejected: score S < T"; else accepted ("accepted: score S >= T").
 //   4. consistency_check: an accepted loop implies the keyframe pose T_loop = T_map_s · Z (Z the
 //      refined T_submap_keyframe) and the map correction C = T_loop · T_map_k⁻¹. With the last
 //      kept loop's correction C_prev (keyframe id at most consistency_max_keyframe_gap before

@@ -72,6 +72,10 @@ sdk::PluginInfo loop_plugin_info(LoopVariant variant) {
        ParamSpec::Double("min_score", d.min_score, "",
                          "a converged, non-degenerate match is a loop at this match score")
            .range(0.0, 1.0),
+       ParamSpec::Int("min_overlap_points", d.min_overlap_points, "",
+                      "a loop's match needs this many submap points under the query's "
+                      "footprint; 0 = off")
+           .range(0, 1000000000),
        ParamSpec::Bool("consistency_check", d.consistency_check,
                        "keep an accepted loop only if it agrees with the last kept one"),
        ParamSpec::Double("consistency_translation_m", d.consistency_translation_m, "m",
@@ -110,6 +114,7 @@ LoopOptions loop_options_from(const sdk::Params& params, LoopVariant variant) {
   o.coarse_sigma_m = params.get_double("coarse_sigma_m");
   o.min_coarse_score = params.get_double("min_coarse_score");
   o.min_score = params.get_double("min_score");
+  o.min_overlap_points = static_cast<int>(params.get_int("min_overlap_points"));
   o.max_ambiguity = params.get_double("max_ambiguity");
   o.ambiguity_radius_m = params.get_double("ambiguity_radius_m");
   o.consistency_check = params.get_bool("consistency_check");

@@ -44,6 +44,7 @@ std::vector<std::string> validate_loop_options(const LoopOptions& o) {
   }
   check(finite(o.min_coarse_score) && o.min_coarse_score >= 0.0 && o.min_coarse_score <= 1.0,
         "min_coarse_score", "in [0, 1]", o.min_coarse_score, &p);
+  check(o.min_overlap_points >= 0, "min_overlap_points", ">= 0", o.min_overlap_points, &p);
   check(finite(o.min_score) && o.min_score >= 0.0 && o.min_score <= 1.0, "min_score", "in [0, 1]",
         o.min_score, &p);
   check(finite(o.max_ambiguity) && o.max_ambiguity > 0.0 && o.max_ambiguity <= 1.0,

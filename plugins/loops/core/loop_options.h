@@ -9,9 +9,11 @@
 // Defaults, and where they come from (tests/plugins/loops/core/*_test.cpp measure them):
 //   search_radius_m 15: a submap of ~10 keyframes spans ~10-20 m; its centre lies within 10 m
 //     of any keyframe that sees it, and 5 m more admits the estimate's drift at a revisit.
-//   exclude_recent_submaps 2: the current keyframe belongs to the live current and next submaps;
-//     the two newest finished ones overlap them in time (50 % overlap), a match there is
-//     odometry, not a loop.
+//   exclude_recent_submaps 4: the newest finished submaps hold keyframes of the loop query
+//     (backend.loop_query_keyframes 20: the keyframe and the 19 before it; submaps of 10
+//     keyframes start every 5, so the 4 newest finished ones reach into it). A match there is
+//     partly the submap against itself, odometry and not a loop; the mapper refuses any such
+//     loop a smaller value lets through.
 //   search_window_m 6 / search_window_deg 15: the drift after a long detour that the coarse
 //     search must absorb, and no more: every metre of window admits look-alike places of the
 //     repetitive garage (aisle pitch 8.5-11.7 m). With the odometry of 2026-12 (3 % drift) the
@@ -44,7 +46,7 @@ struct LoopOptions {
   // the keyframe's estimated position are candidates [m].
   double search_radius_m = 15.0;
   // The newest this many finished submaps are never candidates.
-  int exclude_recent_submaps = 2;
+  int exclude_recent_submaps = 4;
   // Candidates matched per keyframe at most, nearest first.
   int max_candidates = 3;
 
@@ -75,6 +77,15 @@ struct LoopOptions {
   // outliers); keyframes of other places against the same submap 0.32-0.60; 0.7 lies between.
   // A repetitive aisle's false loops score like revisits (0.92): no threshold separates them.
   double min_score = 0.7;
+  // The matcher's overlap (avm_match_result::overlap_points: submap points under the query's
+  // footprint) a match must reach to be a loop; 0 = off (the default). A match resting on a few
+  // metres of shared paint can score high at a wrong pose. On configs/loop_1km.yaml (layouts
+  // 1-3, 20-keyframe queries) true matches had a median overlap of 4000 points, false ones
+  // 1030; but 1500 also cut the first loops of each revisit, where the query enters the old
+  // map: spq's precision 0.981 / 0.980 / 0.974 → 0.986 / 0.982 / 0.991, recall 0.452 / 0.473 /
+  // 0.293 → 0.339 / 0.366 / 0.273, and layout 3's map ATE 0.257 → 0.681 m (docs/loops.md). A
+  // knob for precision at the cost of recall, in points of the submaps' voxel grid (0.05 m).
+  int min_overlap_points = 0;
 
   // ---- geometric consistency (off by default, as in the paper's ablation) ----
   // An accepted loop is kept only if the pose of the keyframe it implies agrees with the pose

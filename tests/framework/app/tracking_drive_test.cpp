@@ -236,17 +236,17 @@ void expect_eval_reproduces_the_run(const std::string& dir, const eval::RunAccur
 }
 
 // The ~300 m drive of the built-in default (configs/default.yaml: a garage loop with a revisit,
-// spq loop closure) on the small rig, for time. Measured again when imu_wheel began to learn
-// its wheel scales and tracking scaled the matches' covariance (seed 1,
-// `build/release/tests/avm_tracking_drive_test --gtest_filter='*ThreeHundred*'`): 105 loops
-// accepted, 95 true: precision 0.905, recall 0.911 (41 of 45 revisiting keyframes); map ATE
-// 0.352 m against 0.584 m tracked. Before (when the test landed): precision 0.936, recall 0.857,
-// map ATE 0.592 m against 3.184 m tracked. The false loops now are near misses, 0.31-0.38 m off
-// at the right place (the truth's tolerance is 0.3 m), and one look-alike 5 m away. Bounds:
-// ATE 1.35 x; precision and recall measured - 20 % of (1 - measured).
+// spq loop closure) on the small rig, for time. Measured again when the loop query grew to 20
+// keyframes (exclude_recent_submaps 4) and recall began to count only loops to submaps 50 m of
+// path behind (seed 1, `build/release/tests/avm_tracking_drive_test
+// --gtest_filter='*ThreeHundred*'`): 107 loops accepted, 101 true: precision 0.944, recall 0.867
+// (39 of 45 revisiting keyframes); map ATE 0.351 m. Before (query 10): precision 0.905, recall
+// 0.911 (some of it matches with submaps just behind), map ATE 0.352 m against 0.584 m tracked;
+// when the test landed: precision 0.936, recall 0.857, map ATE 0.592 m against 3.184 m tracked.
+// Bounds: ATE 1.35 x; precision and recall measured - 20 % of (1 - measured).
 constexpr double kLoopDriveAteBound = 0.475;       // [m]
-constexpr double kLoopDrivePrecisionBound = 0.886;
-constexpr double kLoopDriveRecallBound = 0.893;
+constexpr double kLoopDrivePrecisionBound = 0.933;
+constexpr double kLoopDriveRecallBound = 0.840;
 TEST(TrackingDrive, ThreeHundredMetreLoopDriveHoldsMapAccuracyAndLoopPrecision) {
   const std::string dir = ::testing::TempDir() + "loop_drive";
   const CommandResult r = run_avm_slam(

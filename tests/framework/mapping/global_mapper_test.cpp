@@ -2,10 +2,12 @@
 // Copyright 2026 The avm-slam Authors
 #include "framework/mapping/global_mapper.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <stdexcept>
+#include <string>
 
 #include "framework/mapping/mapper.h"
 #include "synthetic_drive.h"
@@ -258,6 +260,51 @@ TEST(Mapper, AcceptedLoopsFromTheDetectorCloseTheLoop) {
   }
   EXPECT_EQ(state.update_calls, with.stats().optimizations);
   EXPECT_EQ(state.last_update_count, state.submaps_added.size());
+}
+
+// A detector that accepts, for every keyframe, a loop to the newest frozen submap at the
+// keyframe's tracked pose: with a query of 20 keyframes and submaps of 10 starting every 5, that
+// submap always holds keyframes of the query, so the Mapper must refuse every one.
+TEST(Mapper, RefusesALoopToASubmapHoldingKeyframesOfTheQuery) {
+  const testing::SyntheticDrive d = two_laps();
+  TruthDetector state;
+  state.drive = &d;
+  avm_loop_detector_table table = truth_table();
+  table.detect = [](avm_instance* instance, int64_t keyframe_id, const avm_point_cloud_view*,
+                    const avm_pose*, avm_loop_candidate* out, size_t capacity, size_t* count,
+                    avm_error*) {
+    const auto* seen = reinterpret_cast<TruthDetector*>(instance);
+    *count = 0;
+    if (seen->submaps_added.empty()) return AVM_OK;
+    if (capacity < 1) {
+      *count = 1;
+      return AVM_ERROR_CAPACITY;
+    }
+    avm_loop_candidate c{};
+    c.keyframe_id = keyframe_id;
+    c.submap_id = seen->submaps_added.back();
+    c.T_submap_keyframe.rotation_xyzw[3] = 1.0;
+    c.covariance.m[0] = c.covariance.m[7] = c.covariance.m[35] = 1e-4;
+    c.accepted = 1;
+    std::strcpy(c.reason, "accepted: newest");
+    out[0] = c;
+    *count = 1;
+    return AVM_OK;
+  };
+  sdk::LoopDetector detector(reinterpret_cast<avm_instance*>(&state), &table);
+  MapperOptions options;
+  options.loop_query_keyframes = 20;
+  Mapper mapper(options, &detector);
+  for (const MappingKeyframe& kf : d.keyframes) mapper.add_keyframe(kf);
+  mapper.finish();
+  ASSERT_GT(mapper.stats().loop_candidates, 50);
+  EXPECT_EQ(mapper.stats().loops, 0);
+  for (const auto& row : mapper.loop_rows()) {
+    EXPECT_EQ(row.candidate.accepted, 0);
+    EXPECT_THAT(std::string(row.candidate.reason),
+                ::testing::MatchesRegex("rejected by the mapper: submap [0-9]+ holds keyframes "
+                                        "of the query"));
+  }
 }
 
 }  // namespace

@@ -67,6 +67,7 @@ TEST(LoopDetectorPlugin, BothPluginsDeclareTheirParameters) {
                                         "max_ambiguity",
                                         "ambiguity_radius_m",
                                         "min_score",
+                                        "min_overlap_points",
                                         "consistency_check",
                                         "consistency_translation_m",
                                         "consistency_rotation_deg",
@@ -163,10 +164,10 @@ TEST(LoopDetectorPlugin, SetMatcherComesFirstAndOnce) {
   }
 }
 
-// Three copies of a distinctive submap around the keyframe (+ two far ones): detect with
-// capacity 0 fails with AVM_ERROR_CAPACITY and the count; the retry returns the same three
-// accepted rows (had it detected again, they would read "already accepted"), byte-identical to
-// a second instance given room at once; a later call detects anew.
+// Three copies of a distinctive submap around the keyframe (+ exclude_recent_submaps far ones):
+// detect with capacity 0 fails with AVM_ERROR_CAPACITY and the count; the retry returns the
+// same three accepted rows (had it detected again, they would read "already accepted"),
+// byte-identical to a second instance given room at once; a later call detects anew.
 TEST(LoopDetectorPlugin, CapacityProtocolReturnsTheKeptResultOnTheRetry) {
   const plugin::PluginInstance matcher_a = testing::icp_line_instance();
   const plugin::PluginInstance matcher_b = testing::icp_line_instance();
@@ -178,7 +179,7 @@ TEST(LoopDetectorPlugin, CapacityProtocolReturnsTheKeptResultOnTheRetry) {
     auto client = pair->client<sdk::LoopDetector, avm_loop_detector_table>();
     const plugin::PluginInstance& m = pair == &a ? matcher_a : matcher_b;
     client.set_matcher(m.table<avm_matcher_table>(), m.handle());
-    for (int64_t id = 1; id <= 5; ++id) {
+    for (int64_t id = 1; id <= 3 + LoopOptions{}.exclude_recent_submaps; ++id) {
       const Pose2 T = id <= 3 ? Pose2{-6.0, -0.05 * static_cast<double>(id - 1), 0.0}
                               : Pose2{1000.0 * static_cast<double>(id), 0.0, 0.0};
       client.add_submap(id, view(submap.points), to_avm_pose(T, 0.0));

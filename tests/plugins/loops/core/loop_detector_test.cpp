@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -66,9 +67,10 @@ class LoopDetectorTest : public ::testing::Test {
     d->add_submap(id, view(s.points), to_avm_pose(s.T_world_submap, 0.0));
     return s;
   }
-  // Two later submaps far away, so that the ones before leave the newest two.
+  // Later submaps far away, as many as the default exclude_recent_submaps, so that the ones
+  // before leave the newest.
   void add_far(LoopDetector* d, int64_t first_id, const testing::SyntheticSubmap& like) {
-    for (int64_t k = 0; k < 2; ++k) {
+    for (int64_t k = 0; k < LoopOptions{}.exclude_recent_submaps; ++k) {
       d->add_submap(first_id + k, view(like.points),
                     to_avm_pose({1000.0 * static_cast<double>(k + 1), 500.0, 0.0}, 0.0));
     }
@@ -257,6 +259,39 @@ TEST_F(LoopDetectorTest, MinScoreSeparatesOtherPlacesFromRevisits) {
   }
 }
 
+// The revisit of FindsATrueRevisit...: the overlap gate sits between the degeneracy test and
+// the score, reports the match's overlap (avm_match_result::overlap_points) and the limit, and
+// 0 (the default) turns it off. Measured (seeds 1..3): overlap 20 548-20 582 submap points (the
+// synthetic submap is not voxel-filtered), accepted at 1500.
+TEST_F(LoopDetectorTest, MinOverlapPointsGatesTheMatch) {
+  const auto scene = testing::distinctive_aisle();
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    const Pose2 T_world_kf{-1.0, 0.3, 0.05};
+    const auto keyframe = testing::keyframe_points(scene, T_world_kf, seed + 7);
+    for (const int min_overlap : {0, 1500, 1000000}) {
+      LoopOptions o = ordinary_options();
+      o.min_overlap_points = min_overlap;
+      LoopDetector d = make(o);
+      const auto submap = add(&d, 1, scene, {-6.0, 0.0, 0.0}, seed);
+      add_far(&d, 2, submap);
+      const auto rows = d.detect(40, view(keyframe), to_avm_pose(drifted(T_world_kf), 0.0));
+      ASSERT_EQ(rows.size(), 1u);
+      std::printf("seed %llu, min_overlap_points %d: %s\n",
+                  static_cast<unsigned long long>(seed), min_overlap, rows[0].reason);
+      if (min_overlap < 1000000) {
+        EXPECT_EQ(rows[0].accepted, 1) << "seed " << seed << ": " << rows[0].reason;
+        continue;
+      }
+      EXPECT_EQ(rows[0].accepted, 0);
+      EXPECT_GT(rows[0].score, 0.7);  // the match itself is good
+      int overlap = -1;
+      ASSERT_EQ(std::sscanf(rows[0].reason, "rejected: overlap %d < 1000000 points", &overlap), 1)
+          << rows[0].reason;
+      EXPECT_GE(overlap, 1500);
+    }
+  }
+}
+
 // A qualified keyframe against an unqualified submap (the repetitive aisle's): one row, the
 // submap's prescore and why, no matching, and it does not use up max_candidates.
 TEST_F(LoopDetectorTest, SpqReportsAnUnqualifiedSubmapWithoutMatchingIt) {
@@ -304,8 +339,8 @@ TEST_F(LoopDetectorTest, UpdatePosesMovesTheCandidateSet) {
   EXPECT_EQ(rows[0].accepted, 1) << rows[0].reason;
 }
 
-// exclude_recent_submaps (2): submap 1 alone is among the newest two and not tried; after two
-// more it is. With 0 it is tried at once.
+// exclude_recent_submaps (default 4): submap 1 is among the newest four and not tried until four
+// more follow it. With 0 it is tried at once.
 TEST_F(LoopDetectorTest, ExcludesTheNewestSubmaps) {
   const auto scene = testing::distinctive_aisle();
   const Pose2 T_world_kf{-1.0, 0.3, 0.05};
@@ -313,11 +348,13 @@ TEST_F(LoopDetectorTest, ExcludesTheNewestSubmaps) {
   const avm_pose estimate = to_avm_pose(drifted(T_world_kf), 0.0);
   LoopDetector d = make(ordinary_options());
   const auto submap = add(&d, 1, scene, {-6.0, 0.0, 0.0}, 1);
-  EXPECT_TRUE(d.detect(40, view(keyframe), estimate).empty());
-  d.add_submap(2, view(submap.points), to_avm_pose({500.0, 0.0, 0.0}, 0.0));
-  EXPECT_TRUE(d.detect(41, view(keyframe), estimate).empty());
-  d.add_submap(3, view(submap.points), to_avm_pose({900.0, 0.0, 0.0}, 0.0));
-  EXPECT_EQ(d.detect(42, view(keyframe), estimate).size(), 1u);
+  const int excluded = LoopOptions{}.exclude_recent_submaps;
+  ASSERT_EQ(excluded, 4);
+  for (int k = 0; k < excluded; ++k) {
+    EXPECT_TRUE(d.detect(40 + k, view(keyframe), estimate).empty()) << k << " more";
+    d.add_submap(2 + k, view(submap.points), to_avm_pose({500.0 * (k + 1), 0.0, 0.0}, 0.0));
+  }
+  EXPECT_EQ(d.detect(40 + excluded, view(keyframe), estimate).size(), 1u);
 
   LoopOptions o = ordinary_options();
   o.exclude_recent_submaps = 0;
@@ -391,9 +428,13 @@ TEST_F(LoopDetectorTest, ConsistencyCheckRejectsALoopThatContradictsTheLastKeptO
     // C = T_loop · T_map_k⁻¹, applied by the optimizer to the newest submaps.
     const Pose2 C = compose(compose(a.T_world_submap, planar(first[0].T_submap_keyframe)),
                             drifted({-1.0, 0.3, 0.05}).inverse());
-    const std::vector<int64_t> ids{3, 4};
-    const std::vector<avm_pose> moved{to_avm_pose(compose(C, Pose2{1000.0, 500.0, 0.0}), 0.0),
-                                      to_avm_pose(compose(C, Pose2{2000.0, 500.0, 0.0}), 0.0)};
+    std::vector<int64_t> ids;  // add_far's submaps, at its poses
+    std::vector<avm_pose> moved;
+    for (int64_t k = 0; k < LoopOptions{}.exclude_recent_submaps; ++k) {
+      ids.push_back(3 + k);
+      moved.push_back(
+          to_avm_pose(compose(C, Pose2{1000.0 * static_cast<double>(k + 1), 500.0, 0.0}), 0.0));
+    }
     d.update_poses(ids.data(), moved.data(), ids.size());
 
     const Pose2 estimate_a2 = compose(C, drifted({0.0, 0.3, 0.05}, 2.45, 1.78));
@@ -524,6 +565,7 @@ TEST(LoopOptions, InvalidValuesNameTheirParameter) {
   o.max_candidates = 0;
   o.search_window_m = 200.0;
   o.min_score = 1.5;
+  o.min_overlap_points = -1;
   o.consistency_rotation_rad = -1.0;
   o.prequalify = true;
   o.class_weights.fill(0.0);
@@ -537,6 +579,7 @@ TEST(LoopOptions, InvalidValuesNameTheirParameter) {
             "parameter 'max_candidates': expected >= 1, got 0\n"
             "parameter 'search_window_m': expected at most 1000 cells of coarse_resolution_m "
             "(0.1 m), got 200\n"
+            "parameter 'min_overlap_points': expected >= 0, got -1\n"
             "parameter 'min_score': expected in [0, 1], got 1.5\n"
             "parameter 'consistency_rotation_deg': expected > 0, got -57.2958\n"
             "parameter 'class_weights': the weights sum to 0.5 < min_prescore 1, so nothing "
