@@ -81,7 +81,8 @@ void add_eval_command(CLI::App& app, int* exit_code) {
       "Evaluate a finished run from its run directory and ground truth alone: ATE (SE(2) and "
       "SE(3) alignment), RPE, drift, map accuracy (surveyed points, the paper's Table II, and "
       "dense against the marking map), segmentation IoU, loop precision and recall, and each "
-      "stage's frames per second; writes eval.json, loop_verdicts.csv, loop_opportunities.csv and PNG plots.");
+      "stage's frames per second; writes eval.json, loop_verdicts.csv, loop_opportunities.csv "
+      "and PNG plots.");
   cmd->add_option("--run", o->run, "The run directory (from avm-slam run or avm-slam map)")
       ->required();
   cmd->add_option("--truth", o->truth,

@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "framework/eval/rotation_angle.h"
 
@@ -83,6 +84,7 @@ LoopTruthResult evaluate_loops(const std::vector<LoopClosure>& loops,
       ++result.recalled_outside_opportunities;
     }
   }
+  result.recalled_keyframe_ids = std::move(recalled);
   result.precision = Ratio(result.true_accepted, result.accepted);
   result.recall = Ratio(result.recalled_keyframes, result.opportunities);
   return result;

@@ -67,8 +67,10 @@ struct LoopTruthResult {
   std::size_t true_accepted = 0;
   std::size_t true_rejected = 0;  // true loops the detector rejected
   std::size_t opportunities = 0;
-  // Opportunity keyframes with at least one true accepted loop.
+  // Opportunity keyframes with at least one true accepted loop that closes a revisit.
   std::size_t recalled_keyframes = 0;
+  // Their ids (those outside the opportunity set included).
+  std::set<std::int64_t> recalled_keyframe_ids;
   // Keyframes with a true accepted loop that are not in the opportunity set (counted in
   // precision only); nonzero usually means the opportunity set is too strict.
   std::size_t recalled_outside_opportunities = 0;

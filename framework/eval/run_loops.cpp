@@ -110,14 +110,17 @@ RunLoopEvaluation evaluate_run_loops(const RunFiles& files,
     ground_truth.T_world_submap[s.id] = ground_truth.T_world_kf.at(s.keyframe_ids.front());
   }
 
+  // Whether submap s ends at least min_path_gap_m of true path before keyframe k: a match
+  // between them closes a loop rather than repeating odometry.
+  const auto far_behind = [&](int64_t k, const io::MapSubmap& s) {
+    return !s.keyframe_ids.empty() && path_at.count(k) > 0 &&
+           path_at.at(k) - path_at.at(s.keyframe_ids.back()) >= opportunities.min_path_gap_m;
+  };
   std::set<int64_t> opportunity_ids;
   for (const io::MapKeyframe& k : map.keyframes) {
     const Eigen::Vector2d p = ground_truth.T_world_kf.at(k.id).translation().head<2>();
     for (const io::MapSubmap& s : map.submaps) {
-      if (s.keyframe_ids.empty() ||
-          path_at.at(k.id) - path_at.at(s.keyframe_ids.back()) < opportunities.min_path_gap_m) {
-        continue;
-      }
+      if (!far_behind(k.id, s)) continue;
       bool near = false;
       for (const int64_t j : s.keyframe_ids) {
         near = near || (ground_truth.T_world_kf.at(j).translation().head<2>() - p).norm() <=
@@ -138,16 +141,11 @@ RunLoopEvaluation evaluate_run_loops(const RunFiles& files,
   const fs::path report = files.run / "loops.csv";
   std::vector<LoopClosure> loops =
       fs::exists(report) ? read_loop_report(report, stamp_of) : std::vector<LoopClosure>{};
-  std::map<int64_t, int64_t> last_keyframe_of;  // submap id → its newest keyframe
-  for (const io::MapSubmap& s : map.submaps) {
-    if (!s.keyframe_ids.empty()) last_keyframe_of[s.id] = s.keyframe_ids.back();
-  }
+  std::map<int64_t, const io::MapSubmap*> submap_of;
+  for (const io::MapSubmap& s : map.submaps) submap_of[s.id] = &s;
   for (LoopClosure& l : loops) {
-    // The same path gap as the opportunities': a match with a submap just behind is odometry.
-    const auto last = last_keyframe_of.find(l.submap_id);
-    l.closes_revisit = last != last_keyframe_of.end() && path_at.count(l.keyframe_id) > 0 &&
-                       path_at.at(l.keyframe_id) - path_at.at(last->second) >=
-                           opportunities.min_path_gap_m;
+    const auto s = submap_of.find(l.submap_id);
+    l.closes_revisit = s != submap_of.end() && far_behind(l.keyframe_id, *s->second);
   }
   out.candidates = loops.size();
   out.truth = evaluate_loops(loops, ground_truth, opportunity_ids, truth_options);
@@ -187,7 +185,6 @@ void write_loop_verdicts(const RunLoopEvaluation& e, const fs::path& file) {
 void write_loop_opportunities(const RunLoopEvaluation& e, const fs::path& file) {
   struct Tally {
     int candidates = 0, true_candidates = 0;
-    bool recalled = false;
   };
   std::map<int64_t, Tally> tally;
   for (std::size_t k = 0; k < e.loops.size(); ++k) {
@@ -197,7 +194,6 @@ void write_loop_opportunities(const RunLoopEvaluation& e, const fs::path& file) 
     const bool is_true = e.truth.verdicts.at(k).is_true && l.closes_revisit;
     ++t.candidates;
     t.true_candidates += is_true ? 1 : 0;
-    t.recalled = t.recalled || (is_true && l.accepted);
   }
   std::ofstream out(file);
   out << "# every revisiting keyframe of the run and whether a true loop closed there "
@@ -206,9 +202,10 @@ void write_loop_opportunities(const RunLoopEvaluation& e, const fs::path& file) 
   char row[120];
   for (const auto& [id, stamp] : e.opportunity_stamps) {
     const Tally t = tally.count(id) ? tally.at(id) : Tally{};
+    const bool recalled = e.truth.recalled_keyframe_ids.count(id) > 0;
     std::snprintf(row, sizeof(row), "%lld,%lld.%09lld,%d,%d,%d\n", static_cast<long long>(id),
                   static_cast<long long>(stamp / 1000000000),
-                  static_cast<long long>(stamp % 1000000000), t.recalled ? 1 : 0, t.candidates,
+                  static_cast<long long>(stamp % 1000000000), recalled ? 1 : 0, t.candidates,
                   t.true_candidates);
     out << row;
   }

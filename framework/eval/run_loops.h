@@ -58,8 +58,9 @@ std::string to_string(const RunLoopEvaluation& evaluation);
 void write_loop_verdicts(const RunLoopEvaluation& evaluation, const std::filesystem::path& file);
 
 // Writes one row per opportunity keyframe: keyframe,stamp,recalled,candidates,true_candidates
-// (recalled: a true accepted loop; true_candidates: candidates whose estimate is true, accepted
-// or not; both only with submaps min_path_gap_m behind, as for recall). It tells a revisit the detector never tried from one whose true match it rejected.
+// (recalled: as for recall; true_candidates: candidates whose estimate is true, accepted or not,
+// with a submap min_path_gap_m behind). It tells a revisit the detector never tried from one
+// whose true match it rejected.
 // Throws std::runtime_error naming the file when it cannot be written.
 void write_loop_opportunities(const RunLoopEvaluation& evaluation,
                               const std::filesystem::path& file);

@@ -276,8 +276,8 @@ TEST_F(LoopDetectorTest, MinOverlapPointsGatesTheMatch) {
       add_far(&d, 2, submap);
       const auto rows = d.detect(40, view(keyframe), to_avm_pose(drifted(T_world_kf), 0.0));
       ASSERT_EQ(rows.size(), 1u);
-      std::printf("seed %llu, min_overlap_points %d: %s\n",
-                  static_cast<unsigned long long>(seed), min_overlap, rows[0].reason);
+      std::printf("seed %llu, min_overlap_points %d: %s\n", static_cast<unsigned long long>(seed),
+                  min_overlap, rows[0].reason);
       if (min_overlap < 1000000) {
         EXPECT_EQ(rows[0].accepted, 1) << "seed " << seed << ": " << rows[0].reason;
         continue;
