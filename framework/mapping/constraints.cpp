@@ -89,6 +89,26 @@ std::optional<RelativeConstraint> kinematic_constraint(const avm_preintegration&
   return RelativeConstraint{planar_pose(T), information_of(covariance)};
 }
 
+Eigen::Matrix3d tracking_information(const MappingKeyframe& keyframe, bool kinematic_constraints) {
+  if (!keyframe.tracking) {
+    throw std::invalid_argument("keyframe " + std::to_string(keyframe.id) +
+                                " has no tracking constraint");
+  }
+  const Eigen::Matrix3d& tracked = keyframe.tracking->information;
+  if (kinematic_constraints || !keyframe.kinematic) {
+    return tracked;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(tracked);
+  Eigen::Matrix3d projector = Eigen::Matrix3d::Zero();
+  for (int i = 0; i < 3; ++i) {
+    if (eigen.eigenvalues()(i) < kUnmeasuredTrackingInformation) {
+      projector += eigen.eigenvectors().col(i) * eigen.eigenvectors().col(i).transpose();
+    }
+  }
+  const Eigen::Matrix3d filled = tracked + projector * keyframe.kinematic->information * projector;
+  return 0.5 * (filled + filled.transpose());
+}
+
 Eigen::Matrix3d compose_covariance(const Eigen::Matrix3d& covariance_ab, const Pose2d& T_b_c,
                                    const Eigen::Matrix3d& covariance_bc) {
   const Pose2d inv = backend::inverse(T_b_c);

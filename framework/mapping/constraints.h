@@ -37,6 +37,11 @@ inline constexpr double kMinSigmaRad = 0.1 * M_PI / 180.0;  // [rad] covariance 
 // the edge must stay positive definite, and this weighs 1000 m of standard deviation.
 inline constexpr double kUnobservedInformation = 1e-6;  // [1/m², 1/rad²]
 
+// A tracking edge's direction with less information than this was not measured by the matcher
+// (its variance was set to frontend::kUnmeasuredMatchVariance, 1e4, along a degenerate match);
+// σ > 10 m or 10 rad is no measurement either way.
+inline constexpr double kUnmeasuredTrackingInformation = 1e-2;  // [1/m², 1/rad²]
+
 // T_from_to with its information matrix (3×3, (x, y, θ), symmetric positive definite).
 struct RelativeConstraint {
   Pose2d T_from_to;
@@ -75,6 +80,16 @@ Eigen::Matrix3d information_of(const Eigen::Matrix3d& covariance);
 // (the matcher's for the keyframe `to`, or the prediction's when its frame was not matched).
 RelativeConstraint tracking_constraint(const Pose2d& T_odom_from, const Pose2d& T_odom_to,
                                        const Eigen::Matrix3d& covariance);
+
+// The information of the keyframe's tracking edge in the local and global graphs. With
+// kinematic constraints (backend.kinematic_constraints, the paper's "Add.") it is the tracking
+// constraint's own: the kinematic edge carries the prediction. Without them, the eigen-directions
+// of the tracking information below kUnmeasuredTrackingInformation also get the kinematic
+// information projected onto them, Ω = Ω_t + P Ω_k P (P the projector onto those directions):
+// along a degenerate match (an aisle of parallel lines) the tracked pose is the fusion's
+// prediction, and without that information the graph has none along the aisle, so loops bend
+// the keyframe chain freely there. Ω_t when the keyframe has no kinematic constraint.
+Eigen::Matrix3d tracking_information(const MappingKeyframe& keyframe, bool kinematic_constraints);
 
 // The kinematic constraint of a pre-integration: its planar T_from_to and covariance; a part
 // the sensors did not observe (avm_preintegration::observed) gets kUnobservedInformation, and

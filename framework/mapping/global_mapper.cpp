@@ -70,7 +70,8 @@ void GlobalMapper::add_keyframe(const MappingKeyframe& keyframe) {
     graph_.set_fixed(keyframe_node(keyframe.id));
   } else {
     add_edge(io::MapEdgeKind::kTracking, keyframe_node(previous), keyframe_node(keyframe.id),
-             keyframe.tracking->T_from_to, keyframe.tracking->information);
+             keyframe.tracking->T_from_to,
+             tracking_information(keyframe, options_.kinematic_constraints));
     if (options_.kinematic_constraints && keyframe.kinematic) {
       add_edge(io::MapEdgeKind::kKinematic, keyframe_node(previous), keyframe_node(keyframe.id),
                keyframe.kinematic->T_from_to, keyframe.kinematic->information);

@@ -99,8 +99,8 @@ void SubMapper::freeze(const LiveSubmap& submap) {
   for (size_t i = 1; i < submap.keyframe_ids.size(); ++i) {
     const MappingKeyframe& kf = keyframes_.at(submap.keyframe_ids[i]);
     const int64_t from = submap.keyframe_ids[i - 1];
-    Eigen::Matrix3d information = kf.tracking->information;
-    graph.add_edge({from, kf.id, kf.tracking->T_from_to, kf.tracking->information, {}});
+    Eigen::Matrix3d information = tracking_information(kf, options_.kinematic_constraints);
+    graph.add_edge({from, kf.id, kf.tracking->T_from_to, information, {}});
     if (options_.kinematic_constraints && kf.kinematic) {
       graph.add_edge({from, kf.id, kf.kinematic->T_from_to, kf.kinematic->information, {}});
       information += kf.kinematic->information;

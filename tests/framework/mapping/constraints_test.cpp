@@ -57,6 +57,38 @@ TEST(Constraints, KinematicConstraintWeighsOnlyWhatWasObserved) {
   EXPECT_FALSE(kinematic_constraint(p));
 }
 
+// Without "Add." the tracking edge takes the kinematic information only along the directions
+// the matcher did not measure; with it, or without kinematic data, it is left alone.
+TEST(Constraints, TrackingInformationTakesThePredictionWhereTheMatchIsDegenerate) {
+  const double a = 0.5;  // the degenerate direction: (cos a, sin a, 0), an aisle at 29°
+  const Eigen::Vector3d along(std::cos(a), std::sin(a), 0.0);
+  const Eigen::Vector3d across(-std::sin(a), std::cos(a), 0.0);
+  const Eigen::Vector3d yaw(0.0, 0.0, 1.0);
+  MappingKeyframe kf;
+  kf.id = 7;
+  kf.tracking =
+      RelativeConstraint{{1.0, 0.0, 0.0},
+                         1e-4 * along * along.transpose() + 1e4 * across * across.transpose() +
+                             1e6 * yaw * yaw.transpose()};
+  kf.kinematic =
+      RelativeConstraint{{1.0, 0.0, 0.0}, Eigen::Vector3d(400.0, 100.0, 2e4).asDiagonal()};
+  const Eigen::Matrix3d tracked = kf.tracking->information;
+  EXPECT_TRUE(tracking_information(kf, true).isApprox(tracked));
+
+  const Eigen::Matrix3d filled = tracking_information(kf, false);
+  const Eigen::Vector3d k_along = kf.kinematic->information * along;
+  EXPECT_NEAR(along.dot(filled * along), 1e-4 + along.dot(k_along), 1e-6);
+  EXPECT_NEAR(across.dot(filled * across), 1e4, 1e-6);  // measured: unchanged
+  EXPECT_NEAR(yaw.dot(filled * yaw), 1e6, 1e-4);
+  EXPECT_NEAR((filled * across).dot(along), 0.0, 1e-6);  // nothing couples into the measured
+  EXPECT_TRUE(filled.isApprox(filled.transpose()));
+
+  kf.kinematic.reset();
+  EXPECT_TRUE(tracking_information(kf, false).isApprox(tracked));
+  kf.tracking.reset();
+  EXPECT_THROW(tracking_information(kf, false), std::invalid_argument);
+}
+
 // The propagated covariance of a chain matches a Monte-Carlo estimate to first order.
 TEST(Constraints, ComposeCovarianceMatchesSampling) {
   const Pose2d T_ab{2.0, 1.0, 0.3}, T_bc{3.0, -1.0, 0.5};

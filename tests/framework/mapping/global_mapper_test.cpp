@@ -81,6 +81,44 @@ TEST(GlobalMapper, TrueLoopsRemoveTheDrift) {
   EXPECT_NEAR(corrected.theta, with.T_map_keyframe(last).theta, 1e-9);
 }
 
+// Every tracking edge of the drive made degenerate along the keyframe's heading, as a match in
+// an aisle of parallel lines: the matcher measures across and yaw, not along.
+testing::SyntheticDrive degenerate_along_heading(testing::SyntheticDrive d) {
+  for (MappingKeyframe& kf : d.keyframes) {
+    if (!kf.tracking) continue;
+    Eigen::Matrix3d& information = kf.tracking->information;
+    information.row(0).setZero();
+    information.col(0).setZero();
+    information(0, 0) = 1e-4;
+  }
+  return d;
+}
+
+// Without kinematic constraints ("Add."), a tracking edge's unmeasured direction takes the
+// prediction (tracking_information). Measured when this landed (two_laps with every tracking
+// edge degenerate along the heading, 20 true loops; build/release/tests/avm_mapping_test
+// --gtest_filter='*Degenerate*'): position RMSE 0.427 m with the kinematic data (0.358 m with
+// full tracking edges) and 3.036 m with the keyframes' kinematic data removed, where the chain is
+// free along every side and the loops pull its start. Bounds 0.60 m (1.4x) and 5x worse.
+TEST(GlobalMapper, WithoutAddADegenerateTrackingEdgeTakesThePrediction) {
+  const testing::SyntheticDrive d = degenerate_along_heading(two_laps());
+  testing::SyntheticDrive bare = d;
+  for (MappingKeyframe& kf : bare.keyframes) kf.kinematic.reset();
+  GlobalMapperOptions o;
+  o.kinematic_constraints = false;
+  SubMapperOptions s;
+  s.kinematic_constraints = false;
+  GlobalMapper filled(o), free(o);
+  drive(d, true, &filled, s);
+  drive(bare, true, &free, s);
+  const double e_filled = position_rmse(d, [&](int64_t id) { return filled.T_map_keyframe(id); });
+  const double e_free = position_rmse(d, [&](int64_t id) { return free.T_map_keyframe(id); });
+  std::printf("position RMSE without Add.: %.3f m with the prediction, %.3f m without\n", e_filled,
+              e_free);
+  EXPECT_LT(e_filled, 0.60);
+  EXPECT_GT(e_free, 5.0 * e_filled);
+}
+
 // Without loops the graph has no cycle that disagrees, so optimization keeps the odometry:
 // the first keyframe stays at the origin and map = odom.
 TEST(GlobalMapper, WithoutLoopsMapEqualsOdom) {
