@@ -146,7 +146,7 @@ void LoopDetector::match(const Submap& submap, const Pose2& T_map_keyframe,
   row->coarse_score = coarse.score;
   if (options_.max_ambiguity < 1.0) {
     CoarseSearchOptions second = coarse_options_;
-    second.min_score = std::max(options_.min_coarse_score, options_.max_ambiguity * coarse.score);
+    second.min_score = options_.max_ambiguity * coarse.score;
     second.exclude_i = coarse.best_i;
     second.exclude_j = coarse.best_j;
     second.exclude_radius_cells = options_.ambiguity_radius_m / options_.coarse_resolution_m;

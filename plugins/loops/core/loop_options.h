@@ -67,7 +67,10 @@ struct LoopOptions {
   // — a repeated aisle or slot row correlates as well one pitch away, a revisited place does
   // not. 1 = off (only a tie elsewhere would reject). 0.9 raised spq's precision on
   // configs/loop_1km.yaml from 0.828 to 0.889 (seed 1) and from 0.809 to 0.901 (seed 2) at
-  // about the same recall (docs/loops.md).
+  // about the same recall (docs/loops.md). The second pose counts even when it scores below
+  // min_coarse_score: a first keyframe at a submap's edge barely clears that floor, and its
+  // look-alike one pitch along the aisle scores just under it (over the ablation's nine
+  // recordings, false loops 29 -> 17 once the second search stopped at the floor no more).
   double max_ambiguity = 0.9;
   double ambiguity_radius_m = 1.0;
 

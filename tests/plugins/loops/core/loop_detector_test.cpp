@@ -184,6 +184,46 @@ TEST_F(LoopDetectorTest, RepetitiveAisleOrdinaryAcceptsAFalseLoopSpqRejectsTheKe
   }
 }
 
+// The ambiguity test compares the second peak with max_ambiguity × the best, whatever
+// min_coarse_score is: a candidate whose best coarse score barely clears min_coarse_score
+// (the first keyframe to see a submap's edge, on the 1 km drive) is as ambiguous as any other.
+// The repetitive aisle of the test above, `ordinary`, min_coarse_score just below the best
+// coarse score, so that the second peak (0.998 of the best) lies under it. Before the fix the
+// second search stopped at min_coarse_score and the false loop was accepted in 5 of 5 seeds.
+TEST_F(LoopDetectorTest, AmbiguityDoesNotStopAtMinCoarseScore) {
+  const auto scene = testing::repetitive_aisle();
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    const Pose2 T_world_kf{-6.0, 0.3, 0.0};
+    const auto keyframe = testing::keyframe_points(scene, T_world_kf, seed + 7);
+    const avm_pose estimate = to_avm_pose(drifted(T_world_kf), 0.0);
+    LoopDetector first = make(ordinary_options());
+    const auto submap = add(&first, 1, scene, {-6.0, 0.0, 0.0}, seed);
+    add_far(&first, 2, submap);
+    const auto rows = first.detect(40, view(keyframe), estimate);
+    ASSERT_EQ(rows.size(), 1u);
+    ASSERT_GT(rows[0].coarse_score, 0.5) << rows[0].reason;
+
+    LoopOptions o = ordinary_options();
+    o.min_coarse_score = rows[0].coarse_score - 1e-4;
+    LoopDetector d = make(o);
+    add(&d, 1, scene, {-6.0, 0.0, 0.0}, seed);
+    add_far(&d, 2, submap);
+    const auto edge_rows = d.detect(40, view(keyframe), estimate);
+    ASSERT_EQ(edge_rows.size(), 1u);
+    EXPECT_EQ(edge_rows[0].accepted, 0) << "seed " << seed;
+    EXPECT_THAT(reason(edge_rows[0]), ::testing::StartsWith("rejected: ambiguous: "))
+        << "seed " << seed;
+    double second = 0.0, apart = 0.0, best = 0.0;
+    ASSERT_EQ(
+        std::sscanf(edge_rows[0].reason, "rejected: ambiguous: %lf at %lf m from the best %lf",
+                    &second, &apart, &best),
+        3)
+        << edge_rows[0].reason;
+    EXPECT_LT(second, o.min_coarse_score) << "seed " << seed << ": the peak under the floor";
+    EXPECT_GE(second, 0.9 * best);
+  }
+}
+
 // The distinctive aisle at the submap's middle (x = -1) and at its start (x = -6, where the
 // repetitive aisle misleads `ordinary`), seeds 1..3, `spq` with defaults: the arrows and the
 // zebra crossing qualify keyframe and submap, and the true pose wins at both.
