@@ -52,22 +52,41 @@ LoopTruthResult evaluate_loops(const std::vector<LoopClosure>& loops,
                                   std::to_string(loop.keyframe_id) +
                                   "): estimated T_submap_kf is not finite");
     }
+    if (!loop.T_submap_anchor.matrix().allFinite()) {
+      throw std::invalid_argument("loop " + std::to_string(k) + " (keyframe " +
+                                  std::to_string(loop.keyframe_id) +
+                                  "): estimated T_submap_anchor is not finite");
+    }
     const Eigen::Isometry3d& T_world_kf =
         Lookup(ground_truth.T_world_kf, loop.keyframe_id, "keyframe", k);
     const Eigen::Isometry3d& T_world_submap =
         Lookup(ground_truth.T_world_submap, loop.submap_id, "submap", k);
-    const Eigen::Isometry3d T_submap_kf_gt = T_world_submap.inverse() * T_world_kf;
-    const Eigen::Isometry3d E = T_submap_kf_gt.inverse() * loop.T_submap_kf;
-
+    const Eigen::Isometry3d E_origin =
+        (T_world_submap.inverse() * T_world_kf).inverse() * loop.T_submap_kf;
     LoopVerdict verdict;
-    verdict.translation_error_m = E.translation().norm();
-    verdict.yaw_error_rad = std::abs(yaw(E.rotation()));
+    verdict.origin_translation_error_m = E_origin.translation().norm();
+    verdict.origin_yaw_error_rad = std::abs(yaw(E_origin.rotation()));
+    verdict.origin_is_true =
+        verdict.origin_translation_error_m <= options.max_translation_error_m &&
+        verdict.origin_yaw_error_rad <= options.max_yaw_error_rad;
+    if (loop.anchor_keyframe_id < 0) {
+      verdict.translation_error_m = verdict.origin_translation_error_m;
+      verdict.yaw_error_rad = verdict.origin_yaw_error_rad;
+    } else {
+      const Eigen::Isometry3d& T_world_anchor =
+          Lookup(ground_truth.T_world_kf, loop.anchor_keyframe_id, "anchor keyframe", k);
+      const Eigen::Isometry3d E = (T_world_anchor.inverse() * T_world_kf).inverse() *
+                                  (loop.T_submap_anchor.inverse() * loop.T_submap_kf);
+      verdict.translation_error_m = E.translation().norm();
+      verdict.yaw_error_rad = std::abs(yaw(E.rotation()));
+    }
     verdict.is_true = verdict.translation_error_m <= options.max_translation_error_m &&
                       verdict.yaw_error_rad <= options.max_yaw_error_rad;
     result.verdicts.push_back(verdict);
 
     if (loop.accepted) {
       ++result.accepted;
+      if (verdict.origin_is_true) ++result.origin_true_accepted;
       if (verdict.is_true) {
         ++result.true_accepted;
         if (loop.closes_revisit) recalled.insert(loop.keyframe_id);

@@ -13,11 +13,17 @@ namespace avm::eval {
 
 // Loop-closure truth, precision and recall (docs/evaluation.md, "Loop closures").
 // A loop relates a keyframe to a submap by the estimated T_submap_kf (keyframe coordinates into
-// submap coordinates). Its truth is T_submap_kf_gt = T_world_submap^-1 * T_world_kf from the
-// ground-truth poses of the keyframe and of the submap's origin; with E = T_submap_kf_gt^-1 *
-// T_submap_kf the loop is true when |t(E)| <= max_translation_error_m and
-// |yaw(E)| <= max_yaw_error_rad (yaw = atan2(R10, R00); roll and pitch, which the BEV does not
-// observe, are not judged).
+// submap coordinates). It is judged against the submap's anchor keyframe a, whose estimated
+// pose in the submap frame is T_submap_a (for a run: the submap keyframe nearest to where the
+// loop puts the keyframe, from the local optimization): the loop's estimate of the relative
+// pose is T_a_kf = T_submap_a^-1 * T_submap_kf, its truth T_a_kf_gt = T_world_a^-1 * T_world_kf,
+// and with E = T_a_kf_gt^-1 * T_a_kf the loop is true when |t(E)| <= max_translation_error_m
+// and |yaw(E)| <= max_yaw_error_rad (yaw = atan2(R10, R00); roll and pitch, which the BEV does
+// not observe, are not judged). The submap's paint near a was placed by T_submap_a, so E is the
+// error of the match itself; the submap's own drift between its origin and a is the map's error,
+// which the map metrics judge. Without an anchor (anchor_keyframe_id < 0) the anchor is the
+// submap's origin: T_submap_a = identity and T_world_a = T_world_submap. The error from the
+// origin (T_world_submap^-1 * T_world_kf against T_submap_kf) is reported beside it.
 //   precision = true accepted loops / accepted loops
 //   recall    = opportunity keyframes with >= 1 true accepted loop that closes a revisit
 //               (LoopClosure::closes_revisit) / opportunity keyframes
@@ -39,6 +45,10 @@ struct LoopClosure {
   double score = 0.0;                  // the detector's match score, for reports
   // Estimated relative transform: keyframe (base_link at the keyframe) into the submap frame.
   Eigen::Isometry3d T_submap_kf = Eigen::Isometry3d::Identity();
+  // The keyframe the loop is judged against and its estimated pose in the submap frame; -1:
+  // the submap's origin (T_submap_anchor is then ignored).
+  std::int64_t anchor_keyframe_id = -1;
+  Eigen::Isometry3d T_submap_anchor = Eigen::Isometry3d::Identity();
   // Whether the detector accepted (and the back-end used) the loop. Rejected candidates are
   // classified too, but enter neither precision nor recall.
   bool accepted = true;
@@ -55,9 +65,13 @@ struct LoopGroundTruth {
 };
 
 struct LoopVerdict {
-  double translation_error_m = 0.0;  // |t(E)| [m]
+  double translation_error_m = 0.0;  // |t(E)| [m], E against the anchor
   double yaw_error_rad = 0.0;        // |yaw(E)| [rad]
   bool is_true = false;
+  // The same from the submap's origin (equal to the above without an anchor), reported only.
+  double origin_translation_error_m = 0.0;  // [m]
+  double origin_yaw_error_rad = 0.0;        // [rad]
+  bool origin_is_true = false;              // what is_true would be from the origin
 };
 
 struct LoopTruthResult {
@@ -66,6 +80,8 @@ struct LoopTruthResult {
   std::size_t accepted = 0;
   std::size_t true_accepted = 0;
   std::size_t true_rejected = 0;  // true loops the detector rejected
+  // Accepted loops true from the submap's origin (LoopVerdict::origin_is_true), reported only.
+  std::size_t origin_true_accepted = 0;
   std::size_t opportunities = 0;
   // Opportunity keyframes with at least one true accepted loop that closes a revisit.
   std::size_t recalled_keyframes = 0;
@@ -79,8 +95,8 @@ struct LoopTruthResult {
 };
 
 // Classifies every loop and computes precision and recall. Throws std::invalid_argument when a
-// loop's keyframe or submap has no ground truth, a transform is not finite, or an option is not
-// finite and >= 0.
+// loop's keyframe, anchor or submap has no ground truth, a transform is not finite, or an option is
+// not finite and >= 0.
 LoopTruthResult evaluate_loops(const std::vector<LoopClosure>& loops,
                               const LoopGroundTruth& ground_truth,
                               const std::set<std::int64_t>& opportunity_keyframe_ids,

@@ -76,6 +76,7 @@ json loops_json(const RunLoopEvaluation& l) {
           {"accepted", l.truth.accepted},
           {"true_accepted", l.truth.true_accepted},
           {"true_rejected", l.truth.true_rejected},
+          {"origin_true_accepted", l.truth.origin_true_accepted},
           {"precision", number(l.truth.precision)},
           {"recall", number(l.truth.recall)},
           {"opportunities", l.truth.opportunities},

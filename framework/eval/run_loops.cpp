@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -75,6 +76,39 @@ std::vector<LoopClosure> read_loop_report(const fs::path& path,
   return loops;
 }
 
+// A submap's keyframes with their estimated poses in the submap frame (the insertion edges:
+// the local optimization's result), in the order of the edges (ascending keyframe id).
+struct Member {
+  int64_t keyframe_id;
+  Eigen::Isometry3d T_submap_kf;
+};
+
+std::map<int64_t, std::vector<Member>> submap_members(const io::GlobalMap& map) {
+  std::map<int64_t, std::vector<Member>> members;
+  for (const io::MapEdge& e : map.edges) {
+    if (e.kind != io::MapEdgeKind::kInsertion) continue;
+    members[e.from.id].push_back({e.to.id, planar(e.T_from_to.x, e.T_from_to.y, e.T_from_to.yaw)});
+  }
+  return members;
+}
+
+// The loop's anchor (loop_truth.h): the submap keyframe nearest to where the loop puts the
+// keyframe; the first of equals. A submap without insertion edges keeps its origin.
+void anchor(const std::map<int64_t, std::vector<Member>>& members, LoopClosure* loop) {
+  const auto it = members.find(loop->submap_id);
+  if (it == members.end()) return;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Member& m : it->second) {
+    const double d =
+        (m.T_submap_kf.translation() - loop->T_submap_kf.translation()).head<2>().norm();
+    if (d < nearest) {
+      nearest = d;
+      loop->anchor_keyframe_id = m.keyframe_id;
+      loop->T_submap_anchor = m.T_submap_kf;
+    }
+  }
+}
+
 std::string ratio(double value) {
   if (std::isnan(value)) return "n/a";
   char text[32];
@@ -143,9 +177,11 @@ RunLoopEvaluation evaluate_run_loops(const RunFiles& files,
       fs::exists(report) ? read_loop_report(report, stamp_of) : std::vector<LoopClosure>{};
   std::map<int64_t, const io::MapSubmap*> submap_of;
   for (const io::MapSubmap& s : map.submaps) submap_of[s.id] = &s;
+  const std::map<int64_t, std::vector<Member>> members = submap_members(map);
   for (LoopClosure& l : loops) {
     const auto s = submap_of.find(l.submap_id);
     l.closes_revisit = s != submap_of.end() && far_behind(l.keyframe_id, *s->second);
+    anchor(members, &l);
   }
   out.candidates = loops.size();
   out.truth = evaluate_loops(loops, ground_truth, opportunity_ids, truth_options);
@@ -157,26 +193,31 @@ std::string to_string(const RunLoopEvaluation& e) {
   const LoopTruthResult& t = e.truth;
   std::ostringstream s;
   s << t.accepted << " accepted, " << t.true_accepted << " true (precision " << ratio(t.precision)
-    << "); recall " << ratio(t.recall) << " (" << t.recalled_keyframes << " of "
-    << t.opportunities << " revisiting keyframes); " << t.true_rejected
-    << " true candidates rejected; " << e.candidates << " candidates";
+    << "); recall " << ratio(t.recall) << " (" << t.recalled_keyframes << " of " << t.opportunities
+    << " revisiting keyframes); " << t.true_rejected << " true candidates rejected; "
+    << e.candidates << " candidates; " << t.origin_true_accepted
+    << " accepted true from the submap origins";
   return s.str();
 }
 
 void write_loop_verdicts(const RunLoopEvaluation& e, const fs::path& file) {
   std::ofstream out(file);
   out << "# every candidate of loops.csv against the ground truth (docs/evaluation.md)\n"
-      << "keyframe,stamp,submap,accepted,score,translation_error_m,yaw_error_deg,true\n";
-  char row[160];
+      << "keyframe,stamp,submap,accepted,score,translation_error_m,yaw_error_deg,true,"
+         "anchor_keyframe,origin_translation_error_m,origin_yaw_error_deg,origin_true\n";
+  char row[256];
   for (std::size_t k = 0; k < e.loops.size(); ++k) {
     const LoopClosure& l = e.loops[k];
     const LoopVerdict& v = e.truth.verdicts.at(k);
-    std::snprintf(row, sizeof(row), "%lld,%lld.%09lld,%lld,%d,%.4f,%.4f,%.3f,%d\n",
+    std::snprintf(row, sizeof(row),
+                  "%lld,%lld.%09lld,%lld,%d,%.4f,%.4f,%.3f,%d,%lld,%.4f,%.3f,%d\n",
                   static_cast<long long>(l.keyframe_id),
                   static_cast<long long>(l.keyframe_stamp_ns / 1000000000),
                   static_cast<long long>(l.keyframe_stamp_ns % 1000000000),
                   static_cast<long long>(l.submap_id), l.accepted ? 1 : 0, l.score,
-                  v.translation_error_m, v.yaw_error_rad * 180.0 / kPi, v.is_true ? 1 : 0);
+                  v.translation_error_m, v.yaw_error_rad * 180.0 / kPi, v.is_true ? 1 : 0,
+                  static_cast<long long>(l.anchor_keyframe_id), v.origin_translation_error_m,
+                  v.origin_yaw_error_rad * 180.0 / kPi, v.origin_is_true ? 1 : 0);
     out << row;
   }
   if (!out) throw std::runtime_error(file.string() + ": cannot write");

@@ -4,8 +4,10 @@
 // Loop-closure precision and recall of a finished run directory (docs/evaluation.md, "Loop
 // closures of a run"): every row of loops.csv becomes a LoopClosure (keyframe, submap,
 // estimated T_submap_keyframe, accepted) judged by loop_truth.h against the ground truth
-// (truth/trajectory.tum) at the keyframe's stamp and at the submap origin's (its first
-// keyframe, map.avmmap).
+// (truth/trajectory.tum) at the keyframe's stamp and at its anchor's: the submap keyframe whose
+// pose in the submap (its insertion edge in map.avmmap) is nearest to the loop's estimate of
+// the keyframe's position. The error from the submap's origin (its first keyframe) is reported
+// beside it.
 //
 // Opportunities, from ground truth alone (no detector option enters): a keyframe is one when
 // its true position lies within `max_distance_m` of the true position of a keyframe of some
@@ -49,11 +51,13 @@ RunLoopEvaluation evaluate_run_loops(const RunFiles& files,
                                      const LoopTruthOptions& truth = {});
 
 // "12 accepted, 12 true (precision 1.000); recall 0.520 (26 of 50 revisiting keyframes); 3
-// true candidates rejected; 40 candidates", with "n/a" for an undefined ratio.
+// true candidates rejected; 40 candidates; 11 accepted true from the submap origins", with
+// "n/a" for an undefined ratio.
 std::string to_string(const RunLoopEvaluation& evaluation);
 
 // Writes one row per candidate: keyframe,stamp,submap,accepted,score,translation_error_m,
-// yaw_error_deg,true (docs/evaluation.md). Throws std::runtime_error naming the file when it
+// yaw_error_deg,true,anchor_keyframe,origin_translation_error_m,origin_yaw_error_deg,
+// origin_true (docs/evaluation.md). Throws std::runtime_error naming the file when it
 // cannot be written.
 void write_loop_verdicts(const RunLoopEvaluation& evaluation, const std::filesystem::path& file);
 

@@ -129,5 +129,45 @@ TEST(LoopTruth, MissingGroundTruthIsAnError) {
   }
 }
 
+// An anchor: keyframe 3 as submap 10's keyframe, placed in the submap 0.4 m and 3 deg off its
+// true pose (the submap's own drift). A loop of keyframe 1 that matches the paint keyframe 3 left
+// there carries that offset: exact against the anchor, false from the origin.
+TEST(LoopTruth, AnAnchorJudgesTheMatchApartFromTheSubmapsDrift) {
+  Scenario s = MakeScenario();
+  const Eigen::Isometry3d drift = Planar(0.4, 0.0, 3.0 * kDeg);
+  const Eigen::Isometry3d T_world_submap = s.truth.T_world_submap.at(10);
+  const Eigen::Isometry3d T_submap_anchor_true =
+      T_world_submap.inverse() * s.truth.T_world_kf.at(3);
+  LoopClosure l;
+  l.keyframe_id = 1;
+  l.submap_id = 10;
+  l.anchor_keyframe_id = 3;
+  l.T_submap_anchor = T_submap_anchor_true * drift;  // where the submap put keyframe 3
+  // The keyframe 0.1 m from keyframe 3's paint, as the loop measured it.
+  const Eigen::Isometry3d T_anchor_kf =
+      s.truth.T_world_kf.at(3).inverse() * s.truth.T_world_kf.at(1);
+  l.T_submap_kf = l.T_submap_anchor * T_anchor_kf * Planar(0.1, 0.0, 0.0);
+  const LoopTruthResult r = evaluate_loops({l}, s.truth, {1});
+  ASSERT_EQ(r.verdicts.size(), 1u);
+  EXPECT_NEAR(r.verdicts[0].translation_error_m, 0.1, 1e-12);
+  EXPECT_NEAR(r.verdicts[0].yaw_error_rad, 0.0, 1e-12);
+  EXPECT_TRUE(r.verdicts[0].is_true);
+  EXPECT_NEAR(r.verdicts[0].origin_yaw_error_rad, 3.0 * kDeg, 1e-12);
+  EXPECT_FALSE(r.verdicts[0].origin_is_true);
+  EXPECT_EQ(r.true_accepted, 1u);
+  EXPECT_EQ(r.origin_true_accepted, 0u);
+
+  l.anchor_keyframe_id = 7;
+  try {
+    evaluate_loops({l}, s.truth, {1});
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "loop 0: no ground truth for anchor keyframe 7");
+  }
+  l.anchor_keyframe_id = 3;
+  l.T_submap_anchor.translation().x() = std::nan("");
+  EXPECT_THROW(evaluate_loops({l}, s.truth, {1}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace avm::eval

@@ -3,7 +3,8 @@
 //
 // Loop precision and recall of a run directory (framework/eval/run_loops.h) on a hand-built
 // run: out 60 m along x and back on the same line, keyframes every metre, submaps of 10
-// keyframes starting every 5. Its opportunities, loops and verdicts are counted by hand.
+// keyframes starting every 5. Its opportunities, loops, anchors and verdicts are counted by
+// hand.
 #include "framework/eval/run_loops.h"
 
 #include <gmock/gmock.h>
@@ -117,7 +118,7 @@ TEST_F(RunLoopsTest, CountsOpportunitiesFromTruthAlone) {
   EXPECT_EQ(e.truth.recall, 0.0);
 }
 
-TEST_F(RunLoopsTest, JudgesEachRowAgainstTheSubmapOrigin) {
+TEST_F(RunLoopsTest, JudgesEachRowAgainstTheSubmapOriginWithoutInsertionEdges) {
   // Keyframe 100 (x = 20, heading π) against submap 3 (origin keyframe 15, x = 15, heading 0):
   // T_submap_keyframe = (5, 0, π).
   write_loops(row(100, 3, true, 5.0, 0.0, M_PI) +        // true, accepted
@@ -145,12 +146,57 @@ TEST_F(RunLoopsTest, JudgesEachRowAgainstTheSubmapOrigin) {
     if (!line.empty() && line[0] != '#') lines.push_back(line);
   }
   ASSERT_EQ(lines.size(), 4U);
-  EXPECT_EQ(lines[0], "keyframe,stamp,submap,accepted,score,translation_error_m,yaw_error_deg,true");
+  EXPECT_EQ(lines[0],
+            "keyframe,stamp,submap,accepted,score,translation_error_m,yaw_error_deg,true,"
+            "anchor_keyframe,origin_translation_error_m,origin_yaw_error_deg,origin_true");
+  // Without insertion edges (this map has none) the anchor is the origin (-1): both the same.
   EXPECT_THAT(lines[1], ::testing::StartsWith("100,"));
-  EXPECT_THAT(lines[1], ::testing::EndsWith(",3,1,0.8000,0.0000,0.000,1"));
-  EXPECT_THAT(lines[2], ::testing::EndsWith(",3,1,0.8000,0.5000,0.000,0"));
-  EXPECT_THAT(lines[3], ::testing::EndsWith(",3,0,0.8000,0.0000,0.000,1"));
+  EXPECT_THAT(lines[1], ::testing::EndsWith(",3,1,0.8000,0.0000,0.000,1,-1,0.0000,0.000,1"));
+  EXPECT_THAT(lines[2], ::testing::EndsWith(",3,1,0.8000,0.5000,0.000,0,-1,0.5000,0.000,0"));
+  EXPECT_THAT(lines[3], ::testing::EndsWith(",3,0,0.8000,0.0000,0.000,1,-1,0.0000,0.000,1"));
   EXPECT_THROW(write_loop_verdicts(e, dir_ / "no_such_folder" / "v.csv"), std::runtime_error);
+}
+
+// A submap whose local optimization stretched it by 4 % along x: keyframe 15 + j sits at
+// 1.04 j in submap 3's frame (insertion edges), so its paint there is 0.04 j m from where the
+// truth puts it. A loop that matches that paint is judged against the submap keyframe nearest to
+// it, and its error is the match's alone; from the origin it would carry the submap's stretch.
+TEST_F(RunLoopsTest, JudgesEachRowAgainstTheSubmapKeyframeNearestToIt) {
+  io::GlobalMap map = io::load_map(dir_ / "map.avmmap");
+  for (int j = 0; j < 10; ++j) {
+    io::MapEdge e;
+    e.kind = io::MapEdgeKind::kInsertion;
+    e.from = {io::MapNodeKind::kSubmap, 3};
+    e.to = {io::MapNodeKind::kKeyframe, 15 + j};
+    e.T_from_to = {1.04 * j, 0.0, 0.0};
+    map.edges.push_back(e);
+  }
+  io::save_map(map, dir_ / "map.avmmap");
+  // Keyframe 96 (x = 24, heading π) on keyframe 24's paint, at 9.36 in the submap: 0.36 m from
+  // the truth measured from the origin (x = 15), exact from keyframe 24. Keyframe 97 (x = 23)
+  // 0.5 m beyond keyframe 23's paint (8.32): nearest to keyframe 23, 0.5 m off from it (0.82 m
+  // from the origin). Keyframe 100 (x = 20) on keyframe 20's paint (5.2): 0.2 m from the origin.
+  write_loops(row(96, 3, true, 9.36, 0.0, M_PI) + row(97, 3, true, 8.82, 0.0, M_PI) +
+              row(100, 3, true, 5.2, 0.0, M_PI));
+  const RunLoopEvaluation e = evaluate_run_loops(dir_);
+  ASSERT_EQ(e.loops.size(), 3U);
+  EXPECT_EQ(e.loops[0].anchor_keyframe_id, 24);
+  EXPECT_EQ(e.loops[1].anchor_keyframe_id, 23);
+  EXPECT_EQ(e.loops[2].anchor_keyframe_id, 20);
+  const std::vector<LoopVerdict>& v = e.truth.verdicts;
+  EXPECT_NEAR(v[0].translation_error_m, 0.0, 1e-5);
+  EXPECT_NEAR(v[0].origin_translation_error_m, 0.36, 1e-5);
+  EXPECT_TRUE(v[0].is_true);
+  EXPECT_FALSE(v[0].origin_is_true);
+  EXPECT_NEAR(v[1].translation_error_m, 0.5, 1e-5);
+  EXPECT_NEAR(v[1].origin_translation_error_m, 0.82, 1e-5);
+  EXPECT_FALSE(v[1].is_true);
+  EXPECT_NEAR(v[2].translation_error_m, 0.0, 1e-5);
+  EXPECT_NEAR(v[2].origin_translation_error_m, 0.2, 1e-5);
+  EXPECT_TRUE(v[2].origin_is_true);
+  EXPECT_EQ(e.truth.true_accepted, 2U);
+  EXPECT_EQ(e.truth.origin_true_accepted, 1U);
+  EXPECT_THAT(to_string(e), ::testing::EndsWith("; 1 accepted true from the submap origins"));
 }
 
 TEST_F(RunLoopsTest, OnlyALoopWithASubmapFarBehindRecallsItsKeyframe) {
