@@ -27,6 +27,21 @@ const Eigen::Isometry3d& Lookup(const std::map<std::int64_t, Eigen::Isometry3d>&
   return it->second;
 }
 
+struct Judged {
+  double translation_m;
+  double yaw_rad;
+  bool is_true;
+};
+
+// The error E of an estimated relative pose against its truth, and whether it is within bounds.
+Judged judge(const Eigen::Isometry3d& truth, const Eigen::Isometry3d& estimate,
+             const LoopTruthOptions& options) {
+  const Eigen::Isometry3d E = truth.inverse() * estimate;
+  const double t = E.translation().norm();
+  const double a = std::abs(yaw(E.rotation()));
+  return {t, a, t <= options.max_translation_error_m && a <= options.max_yaw_error_rad};
+}
+
 double Ratio(std::size_t numerator, std::size_t denominator) {
   return denominator == 0 ? std::numeric_limits<double>::quiet_NaN()
                           : static_cast<double>(numerator) / static_cast<double>(denominator);
@@ -61,27 +76,21 @@ LoopTruthResult evaluate_loops(const std::vector<LoopClosure>& loops,
         Lookup(ground_truth.T_world_kf, loop.keyframe_id, "keyframe", k);
     const Eigen::Isometry3d& T_world_submap =
         Lookup(ground_truth.T_world_submap, loop.submap_id, "submap", k);
-    const Eigen::Isometry3d E_origin =
-        (T_world_submap.inverse() * T_world_kf).inverse() * loop.T_submap_kf;
-    LoopVerdict verdict;
-    verdict.origin_translation_error_m = E_origin.translation().norm();
-    verdict.origin_yaw_error_rad = std::abs(yaw(E_origin.rotation()));
-    verdict.origin_is_true =
-        verdict.origin_translation_error_m <= options.max_translation_error_m &&
-        verdict.origin_yaw_error_rad <= options.max_yaw_error_rad;
-    if (loop.anchor_keyframe_id < 0) {
-      verdict.translation_error_m = verdict.origin_translation_error_m;
-      verdict.yaw_error_rad = verdict.origin_yaw_error_rad;
-    } else {
+    const Judged origin = judge(T_world_submap.inverse() * T_world_kf, loop.T_submap_kf, options);
+    Judged anchored = origin;
+    if (loop.anchor_keyframe_id >= 0) {
       const Eigen::Isometry3d& T_world_anchor =
           Lookup(ground_truth.T_world_kf, loop.anchor_keyframe_id, "anchor keyframe", k);
-      const Eigen::Isometry3d E = (T_world_anchor.inverse() * T_world_kf).inverse() *
-                                  (loop.T_submap_anchor.inverse() * loop.T_submap_kf);
-      verdict.translation_error_m = E.translation().norm();
-      verdict.yaw_error_rad = std::abs(yaw(E.rotation()));
+      anchored = judge(T_world_anchor.inverse() * T_world_kf,
+                       loop.T_submap_anchor.inverse() * loop.T_submap_kf, options);
     }
-    verdict.is_true = verdict.translation_error_m <= options.max_translation_error_m &&
-                      verdict.yaw_error_rad <= options.max_yaw_error_rad;
+    LoopVerdict verdict;
+    verdict.translation_error_m = anchored.translation_m;
+    verdict.yaw_error_rad = anchored.yaw_rad;
+    verdict.is_true = anchored.is_true;
+    verdict.origin_translation_error_m = origin.translation_m;
+    verdict.origin_yaw_error_rad = origin.yaw_rad;
+    verdict.origin_is_true = origin.is_true;
     result.verdicts.push_back(verdict);
 
     if (loop.accepted) {
